@@ -21,8 +21,8 @@ const char* kHelp =
     "       gp_dem shape CASE_FILE                 print the grain template (spheres, chi, inertia)\n"
     "       gp_dem lammps-data CASE_FILE OUT       the initial state as a LAMMPS data file (atom_style sphere,\n"
     "                                              with a Molecules column for clumps: shared/peers/lammps decks)\n"
-    "       gp_dem measure CASE_FILE DUMP          g in Omega of a LAMMPS dump (columns id mol|type ... x y z),\n"
-    "                                              grain centres = molecule centroids\n"
+    "       gp_dem measure CASE_FILE DUMP|CKPT     g in Omega of a LAMMPS dump (columns id mol|type ... x y z),\n"
+    "                                              grain centres = molecule centroids; or of a run's checkpoint\n"
     "A killed run resumes from PREFIX.ckpt when started again with the same case.\n";
 }
 
@@ -68,9 +68,24 @@ int main(int argc, char** argv) {
         std::printf("wrote %s: %zu grains x %zu spheres\n", argv[3], sys.bodies().size(), ns);
         return 0;
       }
+      std::ifstream in(argv[3], std::ios::binary);
+      if (!in) throw std::runtime_error(std::string(argv[3]) + ": cannot open");
+      char head[8] = {};
+      in.read(head, 8);
+      if (in.gcount() == 8 && !std::memcmp(head, "GPDEMCK1", 8)) {
+        // measure a checkpoint of a run of this case (a run still going, or stopped early)
+        grainpack::dem::System sys(c, t);
+        sys.load(argv[3]);
+        std::vector<Eigen::Vector3d> centres;
+        for (const auto& b : sys.bodies()) centres.push_back(b.x);
+        const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed));
+        std::printf("t_sim=%.4f s steps=%lld awake=%d/%zu KE=%.3g J g_omega=%.4f se=%.4f cells=%d\n", sys.stats().time,
+                    (long long)sys.stats().steps, sys.n_awake(), centres.size(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells);
+        return 0;
+      }
+      in.clear();
+      in.seekg(0);
       // measure: read "ITEM: ATOMS id mol|type radius x y z ..." dump, average per molecule
-      std::ifstream in(argv[3]);
-      if (!in) throw std::runtime_error(std::string(argv[3]) + ": cannot open dump");
       std::string line;
       std::vector<std::string> cols;
       while (std::getline(in, line))

@@ -101,7 +101,8 @@ Case parse_case(const std::string& text, const std::string& name) {
       {"kn_n_m", [&](const Ctx& c) { cs.kn_n_m = positive(c); }},
       {"wall_stiffness_ratio", [&](const Ctx& c) { cs.wall_stiffness_ratio = positive(c); }},
       {"restitution", [&](const Ctx& c) { cs.restitution = nonneg(c); if (cs.restitution >= 1) c.fail("must be in [0, 1)"); }},
-      {"friction", [&](const Ctx& c) { cs.friction = nonneg(c); if (cs.friction != 0) c.fail("only frictionless contacts (0) are implemented"); }},
+      {"friction", [&](const Ctx& c) { cs.friction = nonneg(c); }},
+      {"tangential_stiffness_ratio", [&](const Ctx& c) { cs.tangential_stiffness_ratio = positive(c); if (cs.tangential_stiffness_ratio > 1) c.fail("must be <= 1 (the step is set by the normal stiffness)"); }},
       {"dashpot_tension", [&](const Ctx& c) { cs.dashpot_tension = boolean(c); }},
       {"gravity_m_s2", [&](const Ctx& c) { cs.gravity_m_s2 = nonneg(c); }},
       {"drag_time_s", [&](const Ctx& c) { cs.drag_time_s = nonneg(c); }},
@@ -121,6 +122,7 @@ Case parse_case(const std::string& text, const std::string& name) {
       {"checkpoint_wall_s", [&](const Ctx& c) { cs.checkpoint_wall_s = positive(c); }},
       {"vtk", [&](const Ctx& c) { cs.vtk = boolean(c); }},
       {"progress_wall_s", [&](const Ctx& c) { cs.progress_wall_s = positive(c); }},
+      {"trace_every_s", [&](const Ctx& c) { cs.trace_every_s = nonneg(c); }},
   };
   std::istringstream in(text);
   std::string raw;
@@ -175,7 +177,9 @@ std::uint64_t case_hash(const Case& c) {
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the normalised key = value text
   for (const auto& [k, v] : c.echo) {
     // Output-only keys do not change the trajectory, so they do not invalidate a checkpoint.
-    if (k == "output_prefix" || k == "checkpoint_wall_s" || k == "vtk" || k == "progress_wall_s") continue;
+    if (k == "output_prefix" || k == "checkpoint_wall_s" || k == "vtk" || k == "progress_wall_s" ||
+        k == "trace_every_s")
+      continue;
     for (char ch : k + "=" + v + "\n") {
       h ^= static_cast<unsigned char>(ch);
       h *= 1099511628211ULL;

@@ -30,7 +30,8 @@ struct Case {
   double kn_n_m = 2000;            // sphere-sphere normal stiffness
   double wall_stiffness_ratio = 0.5;  // semirigid walls: k_wall = ratio * kn
   double restitution = 0.0;        // 0 = critical damping (the paper's low-St protocol)
-  double friction = 0.0;           // only 0 is implemented (frictionless, as the paper)
+  double friction = 0.0;           // Coulomb coefficient between grains (0: frictionless, as the paper)
+  double tangential_stiffness_ratio = 2.0 / 7.0;  // k_t / k_n of the tangential spring
   // Classical Kelvin-Voigt: the dashpot may pull while the spheres still overlap, which gives
   // zero restitution at critical damping (the paper's protocol). false: force clamped at >= 0
   // (no pull; then critical damping still rebounds with e ~ 0.1).
@@ -56,6 +57,7 @@ struct Case {
   double checkpoint_wall_s = 30;
   bool vtk = true;
   double progress_wall_s = 2;
+  double trace_every_s = 0;        // > 0: g in Omega every this many simulated seconds -> PREFIX.trace.tsv
 
   // The normalised key = value text, for the result file and the checkpoint hash.
   std::vector<std::pair<std::string, std::string>> echo;

@@ -103,6 +103,54 @@ bool json_number(const std::string& text, const std::string& key, double& out) {
   return std::isfinite(out);
 }
 
+std::vector<Eigen::Vector3d> centres_of(const System& sys) {
+  std::vector<Eigen::Vector3d> c;
+  c.reserve(sys.bodies().size());
+  for (const auto& b : sys.bodies()) c.push_back(b.x);
+  return c;
+}
+
+// g(t) trace: one line per trace_every_s of simulated time. On resume the lines written after the
+// checkpoint are dropped, so a killed run ends with the same trace as an uninterrupted one.
+class Trace {
+ public:
+  Trace(const Case& c, const System& sys, bool resumed) : c_(c), path_(c.output_prefix + ".trace.tsv") {
+    if (c.trace_every_s <= 0) return;
+    std::string kept = "# t_s step awake kinetic_energy_J g_omega g_omega_se n_cells z_top_m\n";
+    if (resumed) {
+      std::ifstream in(path_);
+      std::string line;
+      while (std::getline(in, line))
+        if (!line.empty() && line[0] != '#' && std::strtod(line.c_str(), nullptr) <= sys.stats().time) kept += line + "\n";
+    }
+    detail::write_file_atomic(path_, kept);
+    next_ = (std::floor(sys.stats().time / c.trace_every_s + 1e-9) + 1) * c.trace_every_s;
+    if (!resumed) write(sys);
+  }
+  void maybe_write(const System& sys) {
+    if (c_.trace_every_s <= 0 || sys.stats().time + 1e-12 < next_) return;
+    write(sys);
+    next_ += c_.trace_every_s;
+  }
+
+ private:
+  void write(const System& sys) {
+    const auto centres = centres_of(sys);
+    double z_top = 0;
+    for (const auto& x : centres) z_top = std::max(z_top, x.z());
+    const auto r = packing_in_box(centres, sys.grain().volume, c_.domain_m, c_.omega_m, static_cast<unsigned>(c_.seed));
+    std::ofstream o(path_, std::ios::app);
+    char line[256];
+    std::snprintf(line, sizeof line, "%.6f %lld %d %.6g %.6f %.6f %d %.6g\n", sys.stats().time, (long long)sys.stats().steps,
+                  sys.n_awake(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells, z_top);
+    o << line;
+    if (!o) throw std::runtime_error(path_ + ": cannot append to the trace");
+  }
+  const Case& c_;
+  std::string path_;
+  double next_ = 0;
+};
+
 }  // namespace
 
 GrainTemplate make_template(const Case& c) {
@@ -145,6 +193,7 @@ RunResult run_case(const Case& c, bool quiet) {
     sys.initialise();
   }
   const double weight = sys.mass() * c.gravity_m_s2;
+  Trace trace(c, sys, r.resumed);
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
   const int n = c.n_grains;
   r.status = "equilibrium";
@@ -167,6 +216,7 @@ RunResult run_case(const Case& c, bool quiet) {
       break;
     }
     sys.step();
+    trace.maybe_write(sys);
     if (seconds_since(last_ckpt) > c.checkpoint_wall_s) {
       sys.save(ckpt);
       last_ckpt = Clock::now();
@@ -203,12 +253,9 @@ RunResult run_case(const Case& c, bool quiet) {
     fsum += f.norm() / weight;
   }
   const GrainTemplate& t = sys.grain();
-  std::vector<Eigen::Vector3d> centres;
+  const auto centres = centres_of(sys);
   double zmax = 0;
-  for (const auto& b : sys.bodies()) {
-    centres.push_back(b.x);
-    zmax = std::max(zmax, b.x.z());
-  }
+  for (const auto& x : centres) zmax = std::max(zmax, x.z());
   r.omega = packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed));
   if (c.profile) r.profile = packing_profile(centres, t.volume, c.domain_m, 3 * c.d_env_m, c.d_env_m, zmax + c.d_env_m);
   r.chi = t.chi;

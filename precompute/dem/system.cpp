@@ -88,6 +88,9 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   const double tc = std::min({contact_time(0.5 * m_contact, kn_), contact_time(m_contact, kw_),
                               contact_time(mass_, 10.0 * kn_)});
   dt_ = case_.dt_s > 0 ? case_.dt_s : case_.dt_fraction * tc;
+  kt_ = case_.tangential_stiffness_ratio * kn_;
+  if (case_.friction > 0 && (case_.n_grains >= (1 << 20) || tmpl_.spheres.size() >= (1u << 12)))
+    throw std::runtime_error("friction: at most 1048575 grains of 4095 contact spheres each (spring keys)");
   skin_ = tmpl_.max_sphere_radius;  // list skin: lists live while no grain moves skin/2
   cell_ = 2.0 * tmpl_.bounding_radius + skin_;
 }
@@ -341,6 +344,28 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
       const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
       F -= f * n;
       T -= arm_a.cross(f * n);
+      if (case_.friction > 0) {
+        // Tangential spring-dashpot capped by Coulomb's mu f_n (Cundall & Strack, Geotechnique
+        // 29, 47 (1979)). Both grains of a pair compute the same spring from the same stored
+        // state; the lower index (or the awake one of the two) stores the update.
+        const bool a_lo = a < b;
+        const std::uint64_t key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
+        const Vector3d* stored = find_spring(key);
+        Vector3d xi = stored ? (a_lo ? *stored : Vector3d(-*stored)) : Vector3d::Zero();
+        xi -= xi.dot(n) * n;  // keep it in the current tangent plane
+        const Vector3d vrel = vb - va, vt = vrel - vrel.dot(n) * n;
+        if (!kAll) xi += vt * dt_;
+        const double gt = 0.5 * share * damping_ratio_ * 2.0 * std::sqrt(kn_ / inv_m);
+        Vector3d ft = kt_ * xi + gt * vt;  // on a: dragged along by b
+        const double cap = case_.friction * std::max(0.0, f), ftn = ft.norm();
+        if (ftn > cap) {  // sliding: the spring holds just the Coulomb force
+          ft *= ftn > 0 ? cap / ftn : 0.0;
+          xi = (ft - gt * vt) / kt_;
+        }
+        F += ft;
+        T += arm_a.cross(ft);
+        if (!kAll && (a_lo || B.asleep)) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi)});
+      }
       max_ovl = std::max(max_ovl, delta / std::min(ri, rj));
       ++n_contacts;
       if (!kAll && B.asleep && std::abs(vn) > case_.wake_speed_m_s)
@@ -426,6 +451,7 @@ void System::step() {
     if (!bodies_[g].asleep) forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts);
   stats_.max_overlap_frac = max_ovl;
   stats_.contact_evals += contacts;
+  if (case_.friction > 0) merge_springs();
   if (max_ovl > case_.max_overlap_fraction)
     throw std::runtime_error("overlap reached " + std::to_string(max_ovl) + " of a sphere radius (limit " +
                              std::to_string(case_.max_overlap_fraction) +
@@ -478,6 +504,26 @@ void System::step() {
     }
   ++stats_.steps;
   stats_.time += dt_;
+}
+
+const Vector3d* System::find_spring(std::uint64_t key) const {
+  const auto it = std::lower_bound(springs_.begin(), springs_.end(), key,
+                                   [](const Spring& s, std::uint64_t k) { return s.key < k; });
+  return it != springs_.end() && it->key == key ? &it->xi : nullptr;
+}
+
+// The springs after a force pass: those written by it (touching pairs with an awake grain) and
+// those of pairs whose grains both sleep (no force pass saw them), sorted by key.
+void System::merge_springs() {
+  std::vector<Spring> next;
+  for (const auto& s : springs_)
+    if (bodies_[s.key >> 44].asleep && bodies_[(s.key >> 24) & 0xFFFFF].asleep) next.push_back(s);
+  for (auto& out : springs_out_) {
+    next.insert(next.end(), out.begin(), out.end());
+    out.clear();
+  }
+  std::sort(next.begin(), next.end(), [](const Spring& x, const Spring& y) { return x.key < y.key; });
+  springs_.swap(next);
 }
 
 int System::n_awake() const {
@@ -589,6 +635,13 @@ void System::save(const std::string& path) const {
     put(s, b.asleep);
     put(s, b.calm_steps);
   }
+  if (case_.friction > 0) {  // (frictionless checkpoints keep the earlier layout)
+    put(s, static_cast<std::uint64_t>(springs_.size()));
+    for (const auto& sp : springs_) {
+      put(s, sp.key);
+      for (int k = 0; k < 3; ++k) put(s, sp.xi[k]);
+    }
+  }
   std::uint64_t sum = 1469598103934665603ULL;
   for (char ch : s) sum = (sum ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
   put(s, sum);
@@ -631,6 +684,16 @@ void System::load(const std::string& path) {
     get(s, pos, b.calm_steps, path);
   }
   reset_derived();
+  if (case_.friction > 0) {
+    std::uint64_t ns;
+    get(s, pos, ns, path);
+    if (ns > (s.size() - pos) / 32) throw std::runtime_error(path + ": checkpoint truncated (springs)");
+    springs_.resize(ns);
+    for (auto& sp : springs_) {
+      get(s, pos, sp.key, path);
+      for (int k = 0; k < 3; ++k) get(s, pos, sp.xi[k], path);
+    }
+  }
   for (std::size_t g = 0; g < n; ++g) update_world(g);
 }
 
@@ -650,6 +713,8 @@ void System::reset_derived() {
   x_ref_.assign(n, Vector3d::Zero());
   q_ref_.assign(n, Quaterniond::Identity());
   has_list_.assign(n, 0);
+  springs_.clear();
+  springs_out_.assign(n, {});
 }
 
 }  // namespace grainpack::dem

@@ -121,7 +121,26 @@ class System {
   int cx_ = 0, cy_ = 0, cz_ = 0;
   std::vector<int> cell_start_, cell_items_;
   Stats stats_;
+  // Coulomb friction (friction > 0): the tangential spring of each touching sphere pair between
+  // grains, the pair's accumulated tangential displacement (of the higher-index grain's sphere
+  // relative to the lower's, in the tangent plane), sorted by spring_key. Each step writes the
+  // springs of touching pairs anew (a pair that separates loses its spring); pairs of two
+  // sleepers keep theirs. Walls stay frictionless.
+  struct Spring {
+    std::uint64_t key;
+    Eigen::Vector3d xi;
+  };
+  std::vector<Spring> springs_;
+  std::vector<std::vector<Spring>> springs_out_;  // per grain: the springs it wrote this step
+  double kt_ = 0;                                 // tangential spring stiffness, N/m
+  const Eigen::Vector3d* find_spring(std::uint64_t key) const;
+  void merge_springs();
 };
+
+// Grain pair (lo < hi) and their sphere indices in 20 + 20 + 12 + 12 bits.
+inline std::uint64_t spring_key(std::uint64_t lo, std::uint64_t hi, std::uint64_t s_lo, std::uint64_t s_hi) {
+  return lo << 44 | hi << 24 | s_lo << 12 | s_hi;
+}
 
 // Contact duration of the linear spring-dashpot at mass m_eff and stiffness k (undamped half
 // period pi sqrt(m/k)), and the dashpot coefficient for restitution e (0: critical damping).

@@ -292,7 +292,8 @@ TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
   EXPECT_NE(msg("shape = cube\n").find("c.case:1: shape = 'cube': unknown shape"), std::string::npos);
   EXPECT_NE(msg("n_grains = 10\nkn_n_m = -5\n").find("c.case:2: kn_n_m = '-5': must be > 0"), std::string::npos);
   EXPECT_NE(msg("colour = red\n").find("unknown key"), std::string::npos);
-  EXPECT_NE(msg("friction = 0.3\n").find("only frictionless"), std::string::npos);
+  EXPECT_NE(msg("friction = -0.3\n").find("friction = '-0.3': must be >= 0"), std::string::npos);
+  EXPECT_NE(msg("tangential_stiffness_ratio = 2\n").find("must be <= 1"), std::string::npos);
   EXPECT_NE(msg("domain_m = 1 2\n").find("expected 3 numbers"), std::string::npos);
   EXPECT_NE(msg("seed = 1\nseed = 2\n").find("given twice"), std::string::npos);
   EXPECT_EQ(msg("shape = sphere # comment\n\nn_grains = 5\n"), "accepted");
