@@ -275,9 +275,10 @@ TEST(SleepTest, RestingGrainSleepsAndWakesWhenHit) {
   ASSERT_TRUE(b[0].asleep);
   const Vector3d rest = b[0].x;
   for (int k = 0; k < 200000 && s.stats().wakeups == 0; ++k) s.step();
-  EXPECT_GE(s.stats().wakeups, 1);
-  EXPECT_FALSE(b[0].asleep && s.stats().wakeups == 0);
-  EXPECT_EQ(rest, rest);
+  ASSERT_GE(s.stats().wakeups, 1);
+  // Woken, it takes the blow: pushed into the floor (asleep it would not have moved at all).
+  for (int k = 0; k < 200; ++k) s.step();
+  EXPECT_LT(b[0].x.z(), rest.z() - 1e-7);
 }
 
 TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
