@@ -202,11 +202,20 @@ RunResult run_case(const Case& c, bool quiet) {
       // Mechanical equilibrium check on every grain; wake any that is not balanced.
       const auto F = sys.unbalanced_forces();
       int woken = 0;
+      std::vector<std::uint8_t> wake(n, 0);
       for (int g = 0; g < n; ++g)
         if (F[g].norm() > 2.0 * c.sleep_force_fraction * weight) {
+          wake[g] = 1;
+          ++woken;
+          // With friction a grain's load depends on how its neighbours came to rest: they settle
+          // again together, else each pass rebalances one grain against frozen neighbours.
+          if (c.friction > 0)
+            for (int b : sys.neighbours(g)) wake[b] = 1;
+        }
+      for (int g = 0; g < n; ++g)
+        if (wake[g]) {
           sys.bodies()[g].asleep = 0;
           sys.bodies()[g].calm_steps = 0;
-          ++woken;
         }
       if (woken == 0) break;
       if (!quiet) std::fprintf(stderr, "equilibrium check: woke %d unbalanced grains\n", woken);

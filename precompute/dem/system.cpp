@@ -368,7 +368,8 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
       }
       max_ovl = std::max(max_ovl, delta / std::min(ri, rj));
       ++n_contacts;
-      if (!kAll && B.asleep && std::abs(vn) > case_.wake_speed_m_s)
+      // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
+      if (!kAll && B.asleep && (case_.friction > 0 ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
         std::atomic_ref<std::uint8_t>(wake_flag_[b]).store(1, std::memory_order_relaxed);
     };
     if (n_touch <= kMaxPairContacts)

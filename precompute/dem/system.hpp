@@ -58,6 +58,8 @@ class System {
   const std::vector<Body>& bodies() const { return bodies_; }
   const Stats& stats() const { return stats_; }
   int n_awake() const;
+  // Grains within the neighbour-list reach of grain g (valid after unbalanced_forces()).
+  const std::vector<int>& neighbours(std::size_t g) const { return lists_[g].b; }
   double kinetic_energy() const;  // translational + rotational, J
 
   // Move every contact sphere each step instead of only those in neighbour lists (the results

@@ -85,6 +85,7 @@ double slip_ratio_rolling_off(double mu) {
   c.drag_time_s = 0.02;
   c.sleep = true;
   c.domain_m = {0.05, 0.05, 0.2};
+  c.wake_speed_m_s = 10;  // the resting sphere stays asleep, i.e. fixed
   System s(c, make_sphere(c.d_env_m));
   s.initialise();
   auto& b = s.bodies();
@@ -117,6 +118,35 @@ TEST(FrictionTest, SphereRollsOffARestingSphereWithFrictionAndSlidesWithout) {
   EXPECT_LT(slip_ratio_rolling_off(1.0), 0.05);
   EXPECT_GT(slip_ratio_rolling_off(0.02), 0.5);
   EXPECT_NEAR(slip_ratio_rolling_off(0.0), 1.0, 1e-12);
+}
+
+// A sphere sliding over a sleeper at 5 mm/s without approaching it: with friction the sleeper
+// is rubbed (a tangential load it would not feel asleep) and wakes; frictionless it sleeps on.
+bool rubbed_sleeper_wakes(double mu) {
+  Case c = two_spheres(mu);
+  c.gravity_m_s2 = 9.81;
+  c.drag_time_s = 0.02;
+  c.sleep = true;
+  c.domain_m = {0.05, 0.05, 0.2};
+  System s(c, make_sphere(c.d_env_m));
+  s.initialise();
+  auto& b = s.bodies();
+  b[0].x = Vector3d(0.025, 0.025, 0.0035);
+  b[1].x = Vector3d(0.025, 0.025, 0.15);
+  for (int k = 0; k < 20000 && !b[0].asleep; ++k) s.step();
+  EXPECT_TRUE(b[0].asleep);
+  const std::int64_t before = s.stats().wakeups;
+  const double angle = -0.14;  // approaching at 0.7 mm/s, below the wake speed
+  b[1].x = b[0].x + (c.d_env_m - 2e-6) * Vector3d(std::sin(angle), 0, std::cos(angle));
+  b[1].v = Vector3d(0.005, 0, 0);
+  b[1].L.setZero();
+  for (int k = 0; k < 100; ++k) s.step();
+  return s.stats().wakeups > before;
+}
+
+TEST(FrictionTest, RubbedSleeperWakes) {
+  EXPECT_TRUE(rubbed_sleeper_wakes(0.5));
+  EXPECT_FALSE(rubbed_sleeper_wakes(0.0));
 }
 
 TEST(FrictionTest, ResumedRunKeepsTheTangentialSprings) {
