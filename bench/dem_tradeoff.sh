@@ -3,7 +3,7 @@
 # 300 theta = 45 deg dendrites (precompute/sweeps/low_st_base.case with 300 grains).
 # usage: bench/dem_tradeoff.sh BUILD_DIR WORK_DIR > table.md
 # Also writes WORK_DIR/tradeoff.dat and, with gnuplot, WORK_DIR/tradeoff.png (g against wall time).
-# (SPHERES, DTS, DRAGS, KNS, NGRAINS, FILLS, SEEDS narrow the lists, NOSLEEP= skips the no-sleep
+# (SPHERES, DTS, DRAGS, KNS, NGRAINS, FILLS, SEEDS, SKINS, FRICTIONS narrow the lists, NOSLEEP= skips the no-sleep
 #  run, NOTENSION= the run without dashpot tension;
 #  KEEP=1 reuses finished results in WORK_DIR)
 set -eu
@@ -41,6 +41,9 @@ for f in ${FILLS-0.1}; do run "fill_$f" "fill_height_m = $f"; done
 if [ -n "${NOTENSION-1}" ]; then run notension "dashpot_tension = false"; fi
 if [ -n "${NOSLEEP-1}" ]; then run nosleep "sleep = false"; fi
 for s in ${SEEDS-2 3}; do run "seed_$s" "seed = $s"; done
+# Speed only: the list skin leaves the trajectory bit for bit unchanged.
+for k in ${SKINS-0.5 1.5 2}; do run "skin_$k" "list_skin = $k"; done
+for m in ${FRICTIONS-0.5}; do run "friction_$m" "friction = $m"; done
 if command -v gnuplot > /dev/null && [ -s "$work/tradeoff.dat" ]; then
   gnuplot -e "dat='$work/tradeoff.dat'; out='$work/tradeoff.png'" "$here/tradeoff_plot.gp"
 fi

@@ -109,6 +109,7 @@ Case parse_case(const std::string& text, const std::string& name) {
       {"dt_fraction", [&](const Ctx& c) { cs.dt_fraction = positive(c); if (cs.dt_fraction > 0.5) c.fail("must be <= 0.5 (unstable beyond)"); }},
       {"dt_s", [&](const Ctx& c) { cs.dt_s = positive(c); }},
       {"max_overlap_fraction", [&](const Ctx& c) { cs.max_overlap_fraction = positive(c); }},
+      {"list_skin", [&](const Ctx& c) { cs.list_skin = positive(c); if (cs.list_skin > 2) c.fail("must be <= 2 (the template's cell query reaches 4 sphere radii)"); }},
       {"sleep", [&](const Ctx& c) { cs.sleep = boolean(c); }},
       {"sleep_speed_m_s", [&](const Ctx& c) { cs.sleep_speed_m_s = positive(c); }},
       {"sleep_force_fraction", [&](const Ctx& c) { cs.sleep_force_fraction = positive(c); }},

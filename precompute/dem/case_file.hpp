@@ -41,6 +41,7 @@ struct Case {
   double dt_fraction = 0.05;       // time step as a fraction of the contact duration
   double dt_s = 0;                 // if > 0, the time step itself (overrides dt_fraction)
   double max_overlap_fraction = 0.25;  // abort when an overlap exceeds this x sphere radius
+  double list_skin = 1.0;          // neighbour-list skin / largest sphere radius, (0, 2]: speed only
   // sleeping and stopping
   bool sleep = true;
   double sleep_speed_m_s = 2e-4;   // a grain sleeps after sleep_steps below this speed ...

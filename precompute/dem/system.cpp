@@ -91,7 +91,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   kt_ = case_.tangential_stiffness_ratio * kn_;
   if (case_.friction > 0 && (case_.n_grains >= (1 << 20) || tmpl_.spheres.size() >= (1u << 12)))
     throw std::runtime_error("friction: at most 1048575 grains of 4095 contact spheres each (spring keys)");
-  skin_ = tmpl_.max_sphere_radius;  // list skin: lists live while no grain moves skin/2
+  skin_ = case_.list_skin * tmpl_.max_sphere_radius;  // lists live while no grain moves skin/2
   cell_ = 2.0 * tmpl_.bounding_radius + skin_;
 }
 
@@ -275,7 +275,8 @@ void System::build_list(std::size_t a) {
         const Vector3d rel = pb[j] - A.x;
         if (rel.squaredNorm() > (Rb + rj + skin) * (Rb + rj + skin)) continue;
         const Vector3d pl = Rat * rel;
-        // Reach r_i + r_j + skin <= 3 r_max exceeds the 2x2x2 query's 2 r_max: use 3x3x3.
+        // Reach r_i + r_j + skin <= 4 r_max (skin <= 2 r_max) exceeds the 2x2x2 query's
+        // 2 r_max: use 3x3x3.
         for_near_spheres_wide(tmpl_, pl, [&](int i) {
           const double rr = tmpl_.spheres[i].radius + rj + skin;
           if ((pl - tmpl_.spheres[i].pos).squaredNorm() < rr * rr) L.ij.emplace_back(i, j);

@@ -260,6 +260,24 @@ TEST(ActiveSpheresTest, MovingOnlyListedSpheresChangesNothing) {
   expect_same_grains(a, b);
 }
 
+// The list skin decides how often lists are rebuilt and how many candidate pairs they hold, not
+// which pairs touch: forces, summed in (neighbour, i, j) order, and trajectories are the same.
+TEST(ActiveSpheresTest, ListSkinChangesNothingButTheRebuilds) {
+  Case c = small_dendrite_case();
+  Case wide = c;
+  wide.list_skin = 2;
+  System a(c, make_template(c)), b(wide, make_template(wide));
+  a.initialise();
+  b.initialise();
+  for (int k = 0; k < 6000; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_GT(a.stats().contact_evals, 0);
+  EXPECT_LT(b.stats().list_builds, a.stats().list_builds);
+  expect_same_grains(a, b);
+}
+
 TEST(SleepTest, RestingGrainSleepsAndWakesWhenHit) {
   Case c = free_space(2);
   c.gravity_m_s2 = 9.81;
