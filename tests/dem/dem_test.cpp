@@ -223,25 +223,33 @@ void expect_same_grains(const System& a, const System& b) {
   }
 }
 
+// With friction the checkpoint also holds the tangential springs of the touching pairs.
 TEST(RestartTest, ResumedRunEqualsUninterruptedRun) {
-  const Case c = small_dendrite_case();
-  System a(c, make_template(c));
-  a.initialise();
-  for (int k = 0; k < 3000; ++k) a.step();
-  const std::string ck = (std::filesystem::temp_directory_path() / "grainpack_restart.ckpt").string();
-  a.save(ck);
-  for (int k = 0; k < 3000; ++k) a.step();
-  System b(c, make_template(c));
-  b.load(ck);
-  for (int k = 0; k < 3000; ++k) b.step();
-  expect_same_grains(a, b);
-  EXPECT_EQ(a.stats().steps, b.stats().steps);
-  // A checkpoint of another case is refused.
-  Case other = c;
-  other.seed = 2;
-  other.echo.push_back({"seed", "2"});
-  System d(other, make_template(other));
-  EXPECT_THROW(d.load(ck), std::runtime_error);
+  std::uintmax_t frictionless_size = 0;
+  for (const double mu : {0.0, 0.5}) {
+    Case c = small_dendrite_case();
+    c.friction = mu;
+    System a(c, make_template(c));
+    a.initialise();
+    for (int k = 0; k < 8000; ++k) a.step();  // grains in contact by then
+    const std::string ck = (std::filesystem::temp_directory_path() / "grainpack_restart.ckpt").string();
+    a.save(ck);
+    if (mu == 0) frictionless_size = std::filesystem::file_size(ck);
+    else EXPECT_GT(std::filesystem::file_size(ck), frictionless_size + 8 + 32) << "no spring in the checkpoint";
+    for (int k = 0; k < 3000; ++k) a.step();
+    System b(c, make_template(c));
+    b.load(ck);
+    for (int k = 0; k < 3000; ++k) b.step();
+    expect_same_grains(a, b);
+    EXPECT_EQ(a.stats().steps, b.stats().steps);
+    for (std::size_t g = 0; g < a.bodies().size(); ++g) EXPECT_EQ(a.bodies()[g].L, b.bodies()[g].L) << "mu " << mu;
+    // A checkpoint of another case is refused.
+    Case other = c;
+    other.seed = 2;
+    other.echo.push_back({"seed", "2"});
+    System d(other, make_template(other));
+    EXPECT_THROW(d.load(ck), std::runtime_error);
+  }
 }
 
 // A step moves only the spheres some neighbour list refers to; moving all of them must give the

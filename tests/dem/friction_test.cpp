@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Coulomb friction between grains (tangential spring-dashpot capped at mu f_n): the impulse cap of
-// a sliding impact, conservation, rolling versus slipping, and restart with the springs.
+// a sliding impact, conservation, rolling versus slipping, waking (restart: dem_test.cpp).
 #include <gtest/gtest.h>
-
-#include <filesystem>
 
 #include "case_file.hpp"
 #include "grain.hpp"
@@ -76,35 +74,53 @@ TEST(FrictionTest, SlidingImpactTransfersMuTimesTheNormalImpulse) {
   }
 }
 
-// A sphere released on the flank of a resting (asleep, hence fixed) sphere: with mu = 1 it rolls
-// without slipping (a rolling ball needs tan(angle) < 7/2 mu), frictionless it slides without
-// turning, and with mu = 0.02 it slips.
+// Sphere 0 asleep on the floor (hence fixed while it sleeps), sphere 1 free: the scene of the
+// rolling and rubbing tests.
+struct SphereOnSleeper {
+  Case c;
+  System s;
+  SphereOnSleeper(double mu, double wake_speed) : c(scene(mu, wake_speed)), s(c, make_sphere(c.d_env_m)) {
+    s.initialise();
+    auto& b = s.bodies();
+    b[0].x = Vector3d(0.025, 0.025, 0.0035);
+    b[1].x = Vector3d(0.025, 0.025, 0.15);
+    for (int k = 0; k < 20000 && !b[0].asleep; ++k) s.step();
+    EXPECT_TRUE(b[0].asleep);
+  }
+  static Case scene(double mu, double wake_speed) {
+    Case c = two_spheres(mu);
+    c.gravity_m_s2 = 9.81;
+    c.drag_time_s = 0.02;
+    c.sleep = true;
+    c.domain_m = {0.05, 0.05, 0.2};
+    c.wake_speed_m_s = wake_speed;
+    return c;
+  }
+  // Sphere 1 just touching sphere 0 at 'angle' from the vertical (in x), moving at v.
+  void place(double angle, const Vector3d& v) {
+    auto& b = s.bodies();
+    b[1].x = b[0].x + (c.d_env_m - 2e-7) * Vector3d(std::sin(angle), 0, std::cos(angle));
+    b[1].v = v;
+    b[1].L.setZero();
+  }
+};
+
+// Released on the flank of the sleeper (kept asleep by a high wake speed): with mu = 1 the
+// sphere rolls off without slipping (a rolling ball needs tan(angle) < 7/2 mu), frictionless it
+// slides without turning, and with mu = 0.02 it slips.
 double slip_ratio_rolling_off(double mu) {
-  Case c = two_spheres(mu);
-  c.gravity_m_s2 = 9.81;
-  c.drag_time_s = 0.02;
-  c.sleep = true;
-  c.domain_m = {0.05, 0.05, 0.2};
-  c.wake_speed_m_s = 10;  // the resting sphere stays asleep, i.e. fixed
-  System s(c, make_sphere(c.d_env_m));
-  s.initialise();
-  auto& b = s.bodies();
-  b[0].x = Vector3d(0.025, 0.025, 0.0035);
-  b[1].x = Vector3d(0.025, 0.025, 0.15);
-  for (int k = 0; k < 20000 && !b[0].asleep; ++k) s.step();
-  EXPECT_TRUE(b[0].asleep);
-  const double r = 0.5 * c.d_env_m, angle0 = 0.17;  // 10 degrees from the top
-  b[1].x = b[0].x + (2 * r - 1e-7) * Vector3d(std::sin(angle0), 0, std::cos(angle0));
-  b[1].v.setZero();
-  b[1].L.setZero();
+  SphereOnSleeper scene(mu, 10.0);
+  scene.place(0.17, Vector3d::Zero());  // 10 degrees from the top
+  auto& b = scene.s.bodies();
+  const double r = 0.5 * scene.c.d_env_m;
   double ratio = -1;
   for (int k = 0; k < 200000; ++k) {
-    s.step();
+    scene.s.step();
     const Vector3d d = b[1].x - b[0].x;
     if (std::atan2(d.x(), d.z()) > 0.4) {  // 23 degrees: still in contact either way
       EXPECT_LT(d.norm(), 2 * r);
       const Vector3d n = d.normalized();
-      const Vector3d w = b[1].L / (s.mass() * s.grain().inertia_per_mass.x());
+      const Vector3d w = b[1].L / (scene.s.mass() * scene.s.grain().inertia_per_mass.x());
       const Vector3d v_contact = b[1].v + w.cross(-r * n);
       ratio = v_contact.norm() / b[1].v.norm();
       break;
@@ -120,57 +136,20 @@ TEST(FrictionTest, SphereRollsOffARestingSphereWithFrictionAndSlidesWithout) {
   EXPECT_NEAR(slip_ratio_rolling_off(0.0), 1.0, 1e-12);
 }
 
-// A sphere sliding over a sleeper at 5 mm/s without approaching it: with friction the sleeper
-// is rubbed (a tangential load it would not feel asleep) and wakes; frictionless it sleeps on.
+// Sliding over the sleeper at 5 mm/s while approaching it at only 0.7 mm/s (below the wake
+// speed): with friction the sleeper is rubbed (a tangential load it would not feel asleep) and
+// wakes; frictionless it sleeps on.
 bool rubbed_sleeper_wakes(double mu) {
-  Case c = two_spheres(mu);
-  c.gravity_m_s2 = 9.81;
-  c.drag_time_s = 0.02;
-  c.sleep = true;
-  c.domain_m = {0.05, 0.05, 0.2};
-  System s(c, make_sphere(c.d_env_m));
-  s.initialise();
-  auto& b = s.bodies();
-  b[0].x = Vector3d(0.025, 0.025, 0.0035);
-  b[1].x = Vector3d(0.025, 0.025, 0.15);
-  for (int k = 0; k < 20000 && !b[0].asleep; ++k) s.step();
-  EXPECT_TRUE(b[0].asleep);
-  const std::int64_t before = s.stats().wakeups;
-  const double angle = -0.14;  // approaching at 0.7 mm/s, below the wake speed
-  b[1].x = b[0].x + (c.d_env_m - 2e-6) * Vector3d(std::sin(angle), 0, std::cos(angle));
-  b[1].v = Vector3d(0.005, 0, 0);
-  b[1].L.setZero();
-  for (int k = 0; k < 100; ++k) s.step();
-  return s.stats().wakeups > before;
+  SphereOnSleeper scene(mu, 2e-3);
+  const std::int64_t before = scene.s.stats().wakeups;
+  scene.place(-0.14, Vector3d(0.005, 0, 0));
+  for (int k = 0; k < 100; ++k) scene.s.step();
+  return scene.s.stats().wakeups > before;
 }
 
 TEST(FrictionTest, RubbedSleeperWakes) {
   EXPECT_TRUE(rubbed_sleeper_wakes(0.5));
   EXPECT_FALSE(rubbed_sleeper_wakes(0.0));
-}
-
-TEST(FrictionTest, ResumedRunKeepsTheTangentialSprings) {
-  Case c;
-  c.shape = "dendrite";
-  c.n_spheres = 80;
-  c.n_grains = 30;
-  c.domain_m = {0.04, 0.04, 0.06};
-  c.friction = 0.5;
-  System a(c, make_template(c));
-  a.initialise();
-  for (int k = 0; k < 4000; ++k) a.step();
-  const std::string ck = (std::filesystem::temp_directory_path() / "grainpack_friction_restart.ckpt").string();
-  a.save(ck);
-  for (int k = 0; k < 2000; ++k) a.step();
-  System b(c, make_template(c));
-  b.load(ck);
-  for (int k = 0; k < 2000; ++k) b.step();
-  ASSERT_GT(a.stats().contact_evals, 0);
-  for (std::size_t g = 0; g < a.bodies().size(); ++g) {
-    EXPECT_EQ(a.bodies()[g].x, b.bodies()[g].x);  // bit for bit
-    EXPECT_EQ(a.bodies()[g].L, b.bodies()[g].L);
-  }
-  std::filesystem::remove(ck);
 }
 
 }  // namespace
