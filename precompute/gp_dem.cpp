@@ -68,11 +68,9 @@ int main(int argc, char** argv) {
         std::printf("wrote %s: %zu grains x %zu spheres\n", argv[3], sys.bodies().size(), ns);
         return 0;
       }
-      std::ifstream in(argv[3], std::ios::binary);
+      std::ifstream in(argv[3]);
       if (!in) throw std::runtime_error(std::string(argv[3]) + ": cannot open");
-      char head[8] = {};
-      in.read(head, 8);
-      if (in.gcount() == 8 && !std::memcmp(head, "GPDEMCK1", 8)) {
+      if (grainpack::dem::System::is_checkpoint(argv[3])) {
         // measure a checkpoint of a run of this case (a run still going, or stopped early)
         grainpack::dem::System sys(c, t);
         sys.load(argv[3]);
@@ -83,8 +81,6 @@ int main(int argc, char** argv) {
                     (long long)sys.stats().steps, sys.n_awake(), centres.size(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells);
         return 0;
       }
-      in.clear();
-      in.seekg(0);
       // measure: read "ITEM: ATOMS id mol|type radius x y z ..." dump, average per molecule
       std::string line;
       std::vector<std::string> cols;

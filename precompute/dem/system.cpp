@@ -650,6 +650,13 @@ void System::save(const std::string& path) const {
   detail::write_file_atomic(path, s);
 }
 
+bool System::is_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  in.read(head, 8);
+  return in.gcount() == 8 && std::memcmp(head, kMagic, 8) == 0;
+}
+
 void System::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open checkpoint");

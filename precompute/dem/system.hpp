@@ -72,6 +72,7 @@ class System {
   // Binary checkpoint of the full state; load() throws on a mismatched case or a corrupt file.
   void save(const std::string& path) const;
   void load(const std::string& path);
+  static bool is_checkpoint(const std::string& path);  // starts with the checkpoint magic
 
  private:
   void update_world(std::size_t g);   // every contact sphere of g

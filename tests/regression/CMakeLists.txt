@@ -35,4 +35,8 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
     COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:gp_sweep>" "-DSRC=${CMAKE_CURRENT_SOURCE_DIR}/sweep"
             "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_failing_job" -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_failing_job.cmake)
   set_tests_properties(regression.sweep_skips_a_failed_job PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1)
+  add_test(NAME regression.dem_trace_lines
+    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:gp_dem>" "-DSRC=${CMAKE_CURRENT_SOURCE_DIR}/sweep"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/dem_trace" -P ${CMAKE_CURRENT_SOURCE_DIR}/dem_trace.cmake)
+  set_tests_properties(regression.dem_trace_lines PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
