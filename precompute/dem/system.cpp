@@ -517,7 +517,8 @@ const Vector3d* System::find_spring(std::uint64_t key) const {
 // The springs after a force pass: those written by it (touching pairs with an awake grain) and
 // those of pairs whose grains both sleep (no force pass saw them), sorted by key.
 void System::merge_springs() {
-  std::vector<Spring> next;
+  std::vector<Spring>& next = springs_next_;  // reused: no allocation per step
+  next.clear();
   for (const auto& s : springs_)
     if (bodies_[s.key >> 44].asleep && bodies_[(s.key >> 24) & 0xFFFFF].asleep) next.push_back(s);
   for (auto& out : springs_out_) {

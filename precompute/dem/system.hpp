@@ -133,7 +133,7 @@ class System {
     std::uint64_t key;
     Eigen::Vector3d xi;
   };
-  std::vector<Spring> springs_;
+  std::vector<Spring> springs_, springs_next_;     // (next: merge scratch, kept for its capacity)
   std::vector<std::vector<Spring>> springs_out_;  // per grain: the springs it wrote this step
   double kt_ = 0;                                 // tangential spring stiffness, N/m
   const Eigen::Vector3d* find_spring(std::uint64_t key) const;

@@ -12,6 +12,7 @@
 #include "grain.hpp"
 #include "measure.hpp"
 #include "run.hpp"
+#include "scenes.hpp"
 #include "system.hpp"
 
 namespace {
@@ -20,16 +21,7 @@ using namespace grainpack::dem;
 using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 
-Case free_space(int n) {
-  Case c;
-  c.shape = "sphere";
-  c.n_grains = n;
-  c.domain_m = {0.05, 0.05, 0.05};
-  c.gravity_m_s2 = 0;
-  c.drag_time_s = 0;
-  c.sleep = false;
-  return c;
-}
+using test::free_space;
 
 // Two spheres approaching head-on at v0 each; returns the restitution after they separate.
 double collide(double e_set, bool tension = true) {
@@ -287,17 +279,9 @@ TEST(ActiveSpheresTest, ListSkinChangesNothingButTheRebuilds) {
 }
 
 TEST(SleepTest, RestingGrainSleepsAndWakesWhenHit) {
-  Case c = free_space(2);
-  c.gravity_m_s2 = 9.81;
-  c.drag_time_s = 0.02;
-  c.sleep = true;
-  c.domain_m = {0.05, 0.05, 0.2};
-  System s(c, make_sphere(c.d_env_m));
-  s.initialise();
+  test::SphereOnSleeper scene(0.0, 2e-3);
+  System& s = scene.s;
   auto& b = s.bodies();
-  b[0].x = Vector3d(0.025, 0.025, 0.0035);
-  b[1].x = Vector3d(0.025, 0.025, 0.15);  // falls later at ~0.2 m/s
-  for (int k = 0; k < 20000 && !b[0].asleep; ++k) s.step();
   ASSERT_TRUE(b[0].asleep);
   const Vector3d rest = b[0].x;
   for (int k = 0; k < 200000 && s.stats().wakeups == 0; ++k) s.step();

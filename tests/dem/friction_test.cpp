@@ -3,10 +3,7 @@
 // a sliding impact, conservation, rolling versus slipping, waking (restart: dem_test.cpp).
 #include <gtest/gtest.h>
 
-#include "case_file.hpp"
-#include "grain.hpp"
-#include "run.hpp"
-#include "system.hpp"
+#include "scenes.hpp"
 
 namespace {
 
@@ -14,13 +11,7 @@ using namespace grainpack::dem;
 using Eigen::Vector3d;
 
 Case two_spheres(double mu) {
-  Case c;
-  c.shape = "sphere";
-  c.n_grains = 2;
-  c.domain_m = {0.05, 0.05, 0.05};
-  c.gravity_m_s2 = 0;
-  c.drag_time_s = 0;
-  c.sleep = false;
+  Case c = test::free_space(2);
   c.friction = mu;
   return c;
 }
@@ -74,42 +65,12 @@ TEST(FrictionTest, SlidingImpactTransfersMuTimesTheNormalImpulse) {
   }
 }
 
-// Sphere 0 asleep on the floor (hence fixed while it sleeps), sphere 1 free: the scene of the
-// rolling and rubbing tests.
-struct SphereOnSleeper {
-  Case c;
-  System s;
-  SphereOnSleeper(double mu, double wake_speed) : c(scene(mu, wake_speed)), s(c, make_sphere(c.d_env_m)) {
-    s.initialise();
-    auto& b = s.bodies();
-    b[0].x = Vector3d(0.025, 0.025, 0.0035);
-    b[1].x = Vector3d(0.025, 0.025, 0.15);
-    for (int k = 0; k < 20000 && !b[0].asleep; ++k) s.step();
-    EXPECT_TRUE(b[0].asleep);
-  }
-  static Case scene(double mu, double wake_speed) {
-    Case c = two_spheres(mu);
-    c.gravity_m_s2 = 9.81;
-    c.drag_time_s = 0.02;
-    c.sleep = true;
-    c.domain_m = {0.05, 0.05, 0.2};
-    c.wake_speed_m_s = wake_speed;
-    return c;
-  }
-  // Sphere 1 just touching sphere 0 at 'angle' from the vertical (in x), moving at v.
-  void place(double angle, const Vector3d& v) {
-    auto& b = s.bodies();
-    b[1].x = b[0].x + (c.d_env_m - 2e-7) * Vector3d(std::sin(angle), 0, std::cos(angle));
-    b[1].v = v;
-    b[1].L.setZero();
-  }
-};
-
 // Released on the flank of the sleeper (kept asleep by a high wake speed): with mu = 1 the
 // sphere rolls off without slipping (a rolling ball needs tan(angle) < 7/2 mu), frictionless it
 // slides without turning, and with mu = 0.02 it slips.
 double slip_ratio_rolling_off(double mu) {
-  SphereOnSleeper scene(mu, 10.0);
+  test::SphereOnSleeper scene(mu, 10.0);
+  EXPECT_TRUE(scene.s.bodies()[0].asleep);
   scene.place(0.17, Vector3d::Zero());  // 10 degrees from the top
   auto& b = scene.s.bodies();
   const double r = 0.5 * scene.c.d_env_m;
@@ -140,7 +101,8 @@ TEST(FrictionTest, SphereRollsOffARestingSphereWithFrictionAndSlidesWithout) {
 // speed): with friction the sleeper is rubbed (a tangential load it would not feel asleep) and
 // wakes; frictionless it sleeps on.
 bool rubbed_sleeper_wakes(double mu) {
-  SphereOnSleeper scene(mu, 2e-3);
+  test::SphereOnSleeper scene(mu, 2e-3);
+  EXPECT_TRUE(scene.s.bodies()[0].asleep);
   const std::int64_t before = scene.s.stats().wakeups;
   scene.place(-0.14, Vector3d(0.005, 0, 0));
   for (int k = 0; k < 100; ++k) scene.s.step();

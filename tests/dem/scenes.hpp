@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Small DEM scenes shared by the tests in tests/dem/.
+#ifndef GRAINPACK_TESTS_DEM_SCENES_HPP
+#define GRAINPACK_TESTS_DEM_SCENES_HPP
+
+#include <cmath>
+
+#include "case_file.hpp"
+#include "grain.hpp"
+#include "system.hpp"
+
+namespace grainpack::dem::test {
+
+// n spheres in a 5 cm box without gravity, drag or sleeping.
+inline Case free_space(int n) {
+  Case c;
+  c.shape = "sphere";
+  c.n_grains = n;
+  c.domain_m = {0.05, 0.05, 0.05};
+  c.gravity_m_s2 = 0;
+  c.drag_time_s = 0;
+  c.sleep = false;
+  return c;
+}
+
+// Sphere 0 asleep on the floor (hence fixed while it sleeps), sphere 1 high above it, free.
+struct SphereOnSleeper {
+  Case c;
+  System s;
+  SphereOnSleeper(double mu, double wake_speed) : c(scene(mu, wake_speed)), s(c, make_sphere(c.d_env_m)) {
+    s.initialise();
+    auto& b = s.bodies();
+    b[0].x = Eigen::Vector3d(0.025, 0.025, 0.0035);
+    b[1].x = Eigen::Vector3d(0.025, 0.025, 0.15);  // falls later at ~0.2 m/s
+    for (int k = 0; k < 20000 && !b[0].asleep; ++k) s.step();
+  }
+  static Case scene(double mu, double wake_speed) {
+    Case c = free_space(2);
+    c.gravity_m_s2 = 9.81;
+    c.drag_time_s = 0.02;
+    c.sleep = true;
+    c.domain_m = {0.05, 0.05, 0.2};
+    c.wake_speed_m_s = wake_speed;
+    c.friction = mu;
+    return c;
+  }
+  // Sphere 1 just touching sphere 0 at 'angle' from the vertical (in x), moving at v.
+  void place(double angle, const Eigen::Vector3d& v) {
+    auto& b = s.bodies();
+    b[1].x = b[0].x + (c.d_env_m - 2e-7) * Eigen::Vector3d(std::sin(angle), 0, std::cos(angle));
+    b[1].v = v;
+    b[1].L.setZero();
+  }
+};
+
+}  // namespace grainpack::dem::test
+
+#endif  // GRAINPACK_TESTS_DEM_SCENES_HPP
