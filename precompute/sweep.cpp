@@ -169,7 +169,7 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
     double gv, se, ch;
     std::string status;
     if (!dem::read_result_g(c.output_prefix + ".result.json", gv, se, ch, status)) continue;
-    if (status != "equilibrium") {
+    if (status != "equilibrium" && status != "omega_equilibrium") {
       std::fprintf(stderr, "skipping %s: status %s\n", j.name.c_str(), status.c_str());
       continue;
     }

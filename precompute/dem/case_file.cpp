@@ -89,6 +89,7 @@ Case parse_case(const std::string& text, const std::string& name) {
          cs.shape = c.value; }},
       {"theta_deg", [&](const Ctx& c) { cs.theta_deg = positive(c); if (cs.theta_deg >= 180) c.fail("must be < 180"); }},
       {"n_spheres", [&](const Ctx& c) { cs.n_spheres = integer(c, 1); }},
+      {"sphere_inset", [&](const Ctx& c) { cs.sphere_inset = nonneg(c); if (cs.sphere_inset > 1) c.fail("must be in [0, 1]"); }},
       {"xi", [&](const Ctx& c) { cs.xi = nonneg(c); if (cs.xi > 1) c.fail("must be in [0, 1]"); }},
       {"aspect", [&](const Ctx& c) { cs.aspect = number(c, c.value); if (!(cs.aspect >= 1)) c.fail("must be >= 1 (prolate)"); }},
       {"sphere_file", [&](const Ctx& c) { cs.sphere_file = c.value; }},
@@ -116,6 +117,10 @@ Case parse_case(const std::string& text, const std::string& name) {
       {"sleep_steps", [&](const Ctx& c) { cs.sleep_steps = integer(c, 1); }},
       {"wake_speed_m_s", [&](const Ctx& c) { cs.wake_speed_m_s = positive(c); }},
       {"max_time_s", [&](const Ctx& c) { cs.max_time_s = positive(c); }},
+      {"stop_scope", [&](const Ctx& c) {
+         if (c.value != "all" && c.value != "omega") c.fail("must be all or omega");
+         cs.stop_scope = c.value; }},
+      {"stop_margin_d", [&](const Ctx& c) { cs.stop_margin_d = nonneg(c); }},
       {"omega_m", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.omega_scaled = false; }},
       {"omega_d", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.omega_scaled = true; }},
       {"profile", [&](const Ctx& c) { cs.profile = boolean(c); }},
@@ -150,6 +155,10 @@ Case parse_case(const std::string& text, const std::string& name) {
   }
   Ctx whole{name, line, "shape", cs.shape};
   if (cs.shape == "file" && cs.sphere_file.empty()) whole.fail("shape = file needs sphere_file");
+  if (cs.stop_scope == "omega" && !cs.sleep) {
+    Ctx w{name, line, "stop_scope", cs.stop_scope};
+    w.fail("needs sleep = true (the region's rest is decided by its grains sleeping)");
+  }
   if (cs.omega_scaled)
     for (double& v : cs.omega_m) v *= cs.d_env_m;
   const auto& o = cs.omega_m;

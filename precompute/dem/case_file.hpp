@@ -16,6 +16,7 @@ struct Case {
   std::string shape = "dendrite";  // dendrite | globular | sphere | spheroid | file
   double theta_deg = 45;
   int n_spheres = 527;             // dendrite surface spheres; spheroid axis spheres
+  double sphere_inset = 1;         // dendrite sphere centres this many radii inside the surface
   double xi = 1.0;
   double aspect = 1.5625;          // spheroid a/b (Table I: 1.25:0.8:0.8)
   std::string sphere_file;
@@ -49,6 +50,12 @@ struct Case {
   int sleep_steps = 400;
   double wake_speed_m_s = 2e-3;    // a sleeper wakes when hit faster than this
   double max_time_s = 30;          // simulated-time limit
+  // Which grains must be at rest and balanced before the run stops: "all", or "omega": those
+  // with centres below the top of Omega plus stop_margin_d equivalent diameters (the grains that
+  // shape the Voronoi cells measured in Omega), once no other grain moves faster than
+  // wake_speed_m_s; grains still creeping above are left moving.
+  std::string stop_scope = "all";
+  double stop_margin_d = 3;
   // measurement
   std::array<double, 6> omega_m = {0.022, 0.062, 0.022, 0.062, 0.010, 0.020};  // x0 x1 y0 y1 z0 z1
   bool omega_scaled = false;       // true: omega given in units of d_env (key omega_d)

@@ -183,10 +183,11 @@ std::vector<Face> dendrite_faces(double h) {
   return faces;
 }
 
-// Sphere centres for radius r (unit frame): a tip sphere tangent to the four faces of each
-// pyramid, then triangular-lattice points on each face moved r inward, kept if r inside all
-// four planes of their pyramid and at least 2r from every centre already placed.
-std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r) {
+// Sphere centres for radius r (unit frame): a tip sphere at distance inset r from the four faces
+// of each pyramid, then triangular-lattice points on each face moved inset r inward, kept if
+// inset r inside all four planes of their pyramid and at least 2r from every centre already
+// placed. inset = 1: internally tangent (the paper); inset = 0: centred on the surface.
+std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r, double inset) {
   std::vector<Vector3d> out;
   auto far_enough = [&](const Vector3d& c) {
     for (const auto& o : out)
@@ -195,14 +196,14 @@ std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r)
   };
   auto inside_pyramid = [&](const Vector3d& c, int pyr) {
     for (const auto& f : faces)
-      if (f.pyramid == pyr && f.normal.dot(c) > f.offset - r * (1 - 1e-9)) return false;
+      if (f.pyramid == pyr && f.normal.dot(c) > f.offset - r * (inset - 1e-9)) return false;
     return true;
   };
   for (int pyr = 0; pyr < 6; ++pyr) {
     const Face& f = faces[pyr * 4];
     const Vector3d axis = f.apex.normalized();
-    // Tip sphere on the axis at distance r from the face planes: n.(s axis) = offset - r.
-    const double s = (f.offset - r) / f.normal.dot(axis);
+    // Tip sphere on the axis at distance inset r from the face planes.
+    const double s = (f.offset - inset * r) / f.normal.dot(axis);
     if (s > 0) out.push_back(s * axis);
   }
   std::vector<std::pair<double, Vector3d>> cand;
@@ -224,7 +225,7 @@ std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r)
         const double d20 = w.dot(e1), d21 = w.dot(e2), den = d00 * d11 - d01 * d01;
         const double u = (d11 * d20 - d01 * d21) / den, v = (d00 * d21 - d01 * d20) / den;
         if (u < 0 || v < 0 || u + v > 1) continue;
-        const Vector3d c = p - r * f.normal;
+        const Vector3d c = p - (inset * r) * f.normal;
         if (!inside_pyramid(c, f.pyramid)) continue;
         cand.push_back({(c - f.apex).norm(), c});
       }
@@ -237,7 +238,7 @@ std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r)
 
 }  // namespace
 
-GrainTemplate make_dendrite(double theta_rad, double d_env, int n_target) {
+GrainTemplate make_dendrite(double theta_rad, double d_env, int n_target, double inset_fraction) {
   if (n_target < 6) throw std::invalid_argument("dendrite needs at least 6 contact spheres");
   const detail::ShapeParams p = detail::dendrite_shape(theta_rad);  // cube half-side 1
   const double h = 1.0 / std::tan(0.5 * theta_rad);
@@ -249,7 +250,7 @@ GrainTemplate make_dendrite(double theta_rad, double d_env, int n_target) {
   double best_r = hi;
   for (int it = 0; it < 40; ++it) {
     const double r = std::sqrt(lo * hi);
-    auto c = dendrite_centres(faces, r);
+    auto c = dendrite_centres(faces, r, inset_fraction);
     if (best.empty() || std::abs(int(c.size()) - n_target) < std::abs(int(best.size()) - n_target)) {
       best = c;
       best_r = r;

@@ -44,8 +44,10 @@ struct GrainTemplate {
 
 // Dendrite envelope of apex angle theta and equivalent diameter d_env, its surface lined with
 // about n_target monodisperse spheres tangent to it from inside (the count is matched by
-// bisection on the sphere radius; the achieved count is in spheres.size()).
-GrainTemplate make_dendrite(double theta_rad, double d_env, int n_target);
+// bisection on the sphere radius; the achieved count is in spheres.size()). inset_fraction: how
+// deep the sphere centres lie below the surface, in sphere radii (1: tangent from inside, as the
+// paper; 0: centred on the surface, so the contact shape is the envelope grown by one radius).
+GrainTemplate make_dendrite(double theta_rad, double d_env, int n_target, double inset_fraction = 1);
 // Globular envelope: the six spheres themselves (Eq. 5).
 GrainTemplate make_globular(double xi, double d_env);
 GrainTemplate make_sphere(double d_env);

@@ -81,7 +81,7 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
   o << "  \"run\": {\"steps\": " << r.steps << ", \"sim_time_s\": " << r.sim_time << ", \"wall_time_s\": " << r.wall_time
     << ", \"dt_s\": " << r.dt << ", \"max_overlap_fraction\": " << r.max_overlap_frac
     << ", \"max_unbalanced_force_over_weight\": " << r.max_unbalanced
-    << ", \"mean_unbalanced_force_over_weight\": " << r.mean_unbalanced << ", \"wakeups\": " << r.wakeups << ", \"list_builds\": " << r.list_builds
+    << ", \"mean_unbalanced_force_over_weight\": " << r.mean_unbalanced << ", \"awake_at_stop\": " << r.awake_at_stop << ", \"wakeups\": " << r.wakeups << ", \"list_builds\": " << r.list_builds
     << ", \"overlapping_sphere_pairs_evaluated\": " << r.contact_evals << ", \"resumed\": " << (r.resumed ? "true" : "false")
     << "},\n";
   o << "  \"profile\": [";
@@ -153,9 +153,20 @@ class Trace {
 
 }  // namespace
 
+double stop_height(const Case& c) { return c.omega_m[5] + c.stop_margin_d * c.d_env_m; }
+
+// Nothing is still falling in (a slower grain could not wake a sleeper it hits); what goes on
+// above is creep.
+bool region_settled(const System& sys, double z_stop) {
+  const double v2 = sys.config().wake_speed_m_s * sys.config().wake_speed_m_s;
+  for (const Body& b : sys.bodies())
+    if (!b.asleep && (b.x.z() < z_stop || b.v.squaredNorm() > v2)) return false;
+  return true;
+}
+
 GrainTemplate make_template(const Case& c) {
   const double d = c.d_env_m;
-  if (c.shape == "dendrite") return make_dendrite(c.theta_deg * std::numbers::pi / 180, d, c.n_spheres);
+  if (c.shape == "dendrite") return make_dendrite(c.theta_deg * std::numbers::pi / 180, d, c.n_spheres, c.sphere_inset);
   if (c.shape == "globular") return make_globular(c.xi, d);
   if (c.shape == "sphere") return make_sphere(d);
   if (c.shape == "spheroid") return make_spheroid(c.aspect, d, c.n_spheres);
@@ -196,15 +207,20 @@ RunResult run_case(const Case& c, bool quiet) {
   Trace trace(c, sys, r.resumed);
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
   const int n = c.n_grains;
-  r.status = "equilibrium";
+  // The grains whose rest ends the run: all, or (stop_scope = omega) those below z_stop.
+  const bool omega_scope = c.stop_scope == "omega";
+  const double z_stop = stop_height(c);
+  auto in_scope = [&](int g) { return !omega_scope || sys.bodies()[g].x.z() < z_stop; };
+  auto scope_at_rest = [&] { return omega_scope ? region_settled(sys, z_stop) : sys.at_rest(); };
+  r.status = omega_scope ? "omega_equilibrium" : "equilibrium";
   for (;;) {
-    if (sys.at_rest()) {
-      // Mechanical equilibrium check on every grain; wake any that is not balanced.
+    if (scope_at_rest()) {
+      // Mechanical equilibrium check on every grain in scope; wake any that is not balanced.
       const auto F = sys.unbalanced_forces();
       int woken = 0;
       std::vector<std::uint8_t> wake(n, 0);
       for (int g = 0; g < n; ++g)
-        if (F[g].norm() > 2.0 * c.sleep_force_fraction * weight) {
+        if (in_scope(g) && F[g].norm() > 2.0 * c.sleep_force_fraction * weight) {
           wake[g] = 1;
           ++woken;
           // With friction a grain's load depends on how its neighbours came to rest: they settle
@@ -283,6 +299,7 @@ RunResult run_case(const Case& c, bool quiet) {
   r.list_builds = sys.stats().list_builds;  // since this process started (not kept across restarts)
   r.contact_evals = sys.stats().contact_evals;
   r.bed_height = zmax;
+  r.awake_at_stop = sys.n_awake();
   if (c.vtk) write_vtk(sys, c.output_prefix);
   write_result(c, r, result_path);
   std::filesystem::remove(ckpt);

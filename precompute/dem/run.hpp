@@ -13,7 +13,7 @@
 namespace grainpack::dem {
 
 struct RunResult {
-  std::string status;  // "equilibrium" | "time_limit"
+  std::string status;  // "equilibrium" | "omega_equilibrium" (stop_scope = omega) | "time_limit"
   RegionPacking omega;
   std::vector<ProfilePoint> profile;
   double chi = 0, psi = 0, d_env = 0, v_env = 0;
@@ -23,10 +23,18 @@ struct RunResult {
          mean_unbalanced = 0;
   long long wakeups = 0, contact_evals = 0, list_builds = 0;
   double bed_height = 0;
+  int awake_at_stop = 0;  // grains still moving when the run stopped (stop_scope = omega, time limit)
   bool resumed = false;
 };
 
+class System;
+
 GrainTemplate make_template(const Case& c);
+// stop_scope = omega: the run may stop once every grain with its centre below stop_height() sleeps
+// and every other grain moves slower than wake_speed_m_s (region_settled), and the grains below
+// are balanced.
+double stop_height(const Case& c);
+bool region_settled(const System& sys, double z_stop);
 // Runs (or resumes from <prefix>.ckpt) and writes <prefix>.result.json and, if asked, VTK files.
 // If the result file already exists it is read back instead of rerunning (resumable sweeps).
 RunResult run_case(const Case& c, bool quiet = false);

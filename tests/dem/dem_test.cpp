@@ -23,6 +23,15 @@ constexpr double kPi = std::numbers::pi;
 
 using test::free_space;
 
+// Inside the dendrite envelope of the unit frame (cube half-side 1, pyramids of height h)?
+bool inside_dendrite(const Vector3d& p, double h) {
+  const Vector3d a = p.cwiseAbs();
+  int ax;
+  const double m = a.maxCoeff(&ax);
+  const double lateral = std::max(a[(ax + 1) % 3], a[(ax + 2) % 3]);
+  return m <= 1 || lateral <= (1 + h - m) / h;
+}
+
 // Two spheres approaching head-on at v0 each; returns the restitution after they separate.
 double collide(double e_set, bool tension = true) {
   Case c = free_space(2);
@@ -89,12 +98,7 @@ TEST(InertiaTest, DendriteAgreesWithMonteCarloOfTheEnvelope) {
   const int n = 1000000;
   for (int k = 0; k < n; ++k) {
     const Vector3d p(u(rng), u(rng), u(rng));
-    const Vector3d a = p.cwiseAbs();
-    int ax;
-    const double m = a.maxCoeff(&ax);
-    // inside the cube, or inside the pyramid on the face of the largest coordinate
-    const double lateral = std::max(a[(ax + 1) % 3], a[(ax + 2) % 3]);
-    if (m <= 1 || lateral <= (1 + h - m) / h) {
+    if (inside_dendrite(p, h)) {
       in += 1;
       r2 += p.squaredNorm();
     }
@@ -103,6 +107,28 @@ TEST(InertiaTest, DendriteAgreesWithMonteCarloOfTheEnvelope) {
   EXPECT_NEAR(t.inertia_per_mass.x(), I_over_m, 3e-3 * I_over_m);
   EXPECT_NEAR(t.inertia_per_mass.x(), t.inertia_per_mass.z(), 1e-12);
   EXPECT_NEAR(t.volume, V1 * scale * scale * scale, 1e-12);
+}
+
+// The paper's contact spheres touch the envelope from inside (inset 1): the tip sphere, tangent
+// to the four faces of a pyramid, stops r / sin(theta/2) - r short of the tip. Inset 0 centres
+// them on the surface, so the contact shape reaches one radius beyond it.
+TEST(ContactGeometryTest, SphereInsetPlacesTheShell) {
+  const double theta = kPi / 4, h = 1 / std::tan(theta / 2);
+  const double scale = 1.0 / std::cbrt(6 * 8 * (1 + h) / kPi);  // unit frame -> d_env = 1
+  for (const double inset : {1.0, 0.0}) {
+    const auto t = make_dendrite(theta, 1.0, 300, inset);
+    const double r = t.spheres[0].radius;
+    EXPECT_NEAR(t.bounding_radius, t.l_env / 2 - inset * r / std::sin(theta / 2) + r, 1e-12) << inset;
+    for (const auto& s : t.spheres) {
+      const Vector3d c = s.pos / scale;
+      if (inset == 1) {
+        EXPECT_TRUE(inside_dendrite(c, h));
+      } else {  // on the surface: just inside it, and outside once pushed out radially
+        EXPECT_TRUE(inside_dendrite(c * (1 - 1e-9), h));
+        EXPECT_FALSE(inside_dendrite(c * (1 + 1e-7), h));
+      }
+    }
+  }
 }
 
 TEST(ConservationTest, MomentumWithoutWallsAndGravity) {
@@ -291,6 +317,52 @@ TEST(SleepTest, RestingGrainSleepsAndWakesWhenHit) {
   EXPECT_LT(b[0].x.z(), rest.z() - 1e-7);
 }
 
+// stop_scope = omega: the region below Omega's top plus the margin counts as settled when its
+// grains sleep and nothing else moves fast enough to wake one of them, i.e. nothing falls in.
+TEST(StopScopeTest, RegionSettledOnlyWhenNothingFallsIn) {
+  test::SphereOnSleeper scene(0.0, 2e-3);
+  auto& b = scene.s.bodies();
+  ASSERT_TRUE(b[0].asleep);
+  const double z_stop = 0.02;
+  ASSERT_LT(b[1].v.z(), -2e-3);  // sphere 1 is falling from above
+  EXPECT_FALSE(region_settled(scene.s, z_stop));
+  b[1].v = Vector3d(1e-3, 0, 0);  // creeping above the region
+  EXPECT_TRUE(region_settled(scene.s, z_stop));
+  b[1].x.z() = 0.015;  // awake inside the region
+  EXPECT_FALSE(region_settled(scene.s, z_stop));
+  b[1].x.z() = 0.05;
+  b[0].asleep = 0;
+  EXPECT_FALSE(region_settled(scene.s, z_stop));
+}
+
+// A column that comes to rest at once: the omega scope stops no later than the full run, and
+// the two measure the same packing.
+TEST(StopScopeTest, OmegaScopeMeasuresLikeTheFullRun) {
+  const auto dir = std::filesystem::temp_directory_path() / "grainpack_stop_scope";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  Case c;
+  c.shape = "sphere";
+  c.n_grains = 60;
+  c.domain_m = {0.035, 0.035, 0.4};
+  c.drag_time_s = 0.01;
+  c.omega_m = {0.007, 0.028, 0.007, 0.028, 0.0, 0.012};
+  c.vtk = false;
+  c.profile = false;
+  Case all = c, omega = c;
+  all.output_prefix = (dir / "all").string();
+  omega.output_prefix = (dir / "omega").string();
+  omega.stop_scope = "omega";
+  omega.stop_margin_d = 1;
+  const RunResult ra = run_case(all, true), ro = run_case(omega, true);
+  EXPECT_EQ(ra.status, "equilibrium");
+  EXPECT_EQ(ro.status, "omega_equilibrium");
+  EXPECT_LE(ro.steps, ra.steps);
+  EXPECT_GT(ro.omega.n_cells, 5);
+  EXPECT_NEAR(ro.omega.g, ra.omega.g, 0.01);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
   auto msg = [](const std::string& text) {
     try {
@@ -307,6 +379,9 @@ TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
   EXPECT_NE(msg("tangential_stiffness_ratio = 2\n").find("must be <= 1"), std::string::npos);
   EXPECT_NE(msg("domain_m = 1 2\n").find("expected 3 numbers"), std::string::npos);
   EXPECT_NE(msg("seed = 1\nseed = 2\n").find("given twice"), std::string::npos);
+  EXPECT_NE(msg("sphere_inset = 1.5\n").find("must be in [0, 1]"), std::string::npos);
+  EXPECT_NE(msg("stop_scope = bed\n").find("stop_scope = 'bed': must be all or omega"), std::string::npos);
+  EXPECT_NE(msg("sleep = false\nstop_scope = omega\n").find("needs sleep = true"), std::string::npos);
   EXPECT_EQ(msg("shape = sphere # comment\n\nn_grains = 5\n"), "accepted");
 }
 
