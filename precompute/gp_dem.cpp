@@ -74,8 +74,7 @@ int main(int argc, char** argv) {
         // measure a checkpoint of a run of this case (a run still going, or stopped early)
         grainpack::dem::System sys(c, t);
         sys.load(argv[3]);
-        std::vector<Eigen::Vector3d> centres;
-        for (const auto& b : sys.bodies()) centres.push_back(b.x);
+        const auto centres = grainpack::dem::centres_of(sys);
         const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed));
         std::printf("t_sim=%.4f s steps=%lld awake=%d/%zu KE=%.3g J g_omega=%.4f se=%.4f cells=%d\n", sys.stats().time,
                     (long long)sys.stats().steps, sys.n_awake(), centres.size(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells);

@@ -103,13 +103,6 @@ bool json_number(const std::string& text, const std::string& key, double& out) {
   return std::isfinite(out);
 }
 
-std::vector<Eigen::Vector3d> centres_of(const System& sys) {
-  std::vector<Eigen::Vector3d> c;
-  c.reserve(sys.bodies().size());
-  for (const auto& b : sys.bodies()) c.push_back(b.x);
-  return c;
-}
-
 // g(t) trace: one line per trace_every_s of simulated time. On resume the lines written after the
 // checkpoint are dropped, so a killed run ends with the same trace as an uninterrupted one.
 class Trace {
@@ -152,6 +145,13 @@ class Trace {
 };
 
 }  // namespace
+
+std::vector<Eigen::Vector3d> centres_of(const System& sys) {
+  std::vector<Eigen::Vector3d> c;
+  c.reserve(sys.bodies().size());
+  for (const auto& b : sys.bodies()) c.push_back(b.x);
+  return c;
+}
 
 double stop_height(const Case& c) { return c.omega_m[5] + c.stop_margin_d * c.d_env_m; }
 
@@ -228,13 +228,15 @@ RunResult run_case(const Case& c, bool quiet) {
           if (c.friction > 0)
             for (int b : sys.neighbours(g)) wake[b] = 1;
         }
+      int woken_all = 0;
       for (int g = 0; g < n; ++g)
         if (wake[g]) {
           sys.bodies()[g].asleep = 0;
           sys.bodies()[g].calm_steps = 0;
+          ++woken_all;
         }
       if (woken == 0) break;
-      if (!quiet) std::fprintf(stderr, "equilibrium check: woke %d unbalanced grains\n", woken);
+      if (!quiet) std::fprintf(stderr, "equilibrium check: woke %d unbalanced grains (%d with their neighbours)\n", woken, woken_all);
     }
     if (sys.stats().time >= c.max_time_s) {
       r.status = "time_limit";

@@ -3,6 +3,7 @@
 #ifndef GRAINPACK_PRECOMPUTE_DEM_RUN_HPP
 #define GRAINPACK_PRECOMPUTE_DEM_RUN_HPP
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct RunResult {
 class System;
 
 GrainTemplate make_template(const Case& c);
+std::vector<Eigen::Vector3d> centres_of(const System& sys);  // grain centres, m
 // stop_scope = omega: the run may stop once every grain with its centre below stop_height() sleeps
 // and every other grain moves slower than wake_speed_m_s (region_settled), and the grains below
 // are balanced.
