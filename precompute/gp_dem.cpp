@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dem/case_file.hpp"
+#include "dem/grain.hpp"
 #include "dem/measure.hpp"
 #include "dem/run.hpp"
 #include "dem/system.hpp"
@@ -127,6 +128,13 @@ int main(int argc, char** argv) {
       std::printf("%s\nspheres=%zu sphere_radius_max=%.6g m bounding_radius=%.6g m\nvolume=%.6g m3 d_env=%.6g m l_env=%.6g m chi=%.6f psi=%.6f\ninertia/mass=%.6g %.6g %.6g m2\n",
                   t.description.c_str(), t.spheres.size(), t.max_sphere_radius, t.bounding_radius, t.volume, t.d_env,
                   t.l_env, t.chi, t.psi, t.inertia_per_mass.x(), t.inertia_per_mass.y(), t.inertia_per_mass.z());
+      if (c.shape == "dendrite") {
+        // How far the contact shape differs from the envelope whose volume enters g (Eq. 10).
+        const double r = t.max_sphere_radius, protrusion = (1 - c.sphere_inset) * r;
+        const auto gv = grainpack::dem::dendrite_grown_volume(c.theta_deg * 3.14159265358979323846 / 180, protrusion / t.d_env, 2000000);
+        std::printf("arm_reach=%.6g m (envelope %.6g m) protrusion=%.6g m grown_volume/envelope=%.4f +- %.4f\n",
+                    t.bounding_radius, t.l_env / 2, protrusion, gv.ratio, gv.se);
+      }
       return 0;
     }
     throw std::runtime_error("unknown command '" + cmd + "' (run, shape)");

@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -271,6 +273,64 @@ GrainTemplate make_dendrite(double theta_rad, double d_env, int n_target, double
   g.inertia_per_mass = mo.principal_inertia() / mo.volume * scale * scale;
   finish(g);
   return g;
+}
+
+namespace {
+
+double segment_distance(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
+  const Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - a - t * ab).norm();
+}
+
+double triangle_distance(const Vector3d& p, const Face& f) {
+  const double d = f.normal.dot(p - f.apex);
+  const Vector3d q = p - d * f.normal;
+  const Vector3d* v[3] = {&f.apex, &f.b1, &f.b2};
+  int pos = 0, neg = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double side = (*v[(k + 1) % 3] - *v[k]).cross(q - *v[k]).dot(f.normal);
+    pos += side >= 0;
+    neg += side <= 0;
+  }
+  if (pos == 3 || neg == 3) return std::abs(d);  // projects inside the face
+  return std::min({segment_distance(p, f.apex, f.b1), segment_distance(p, f.b1, f.b2), segment_distance(p, f.b2, f.apex)});
+}
+
+}  // namespace
+
+bool inside_dendrite_envelope(const Vector3d& p, double h) {
+  const Vector3d a = p.cwiseAbs();
+  int ax;
+  const double m = a.maxCoeff(&ax);
+  // inside the cube, or inside the pyramid on the face of the largest coordinate
+  const double lateral = std::max(a[(ax + 1) % 3], a[(ax + 2) % 3]);
+  return m <= 1 || lateral <= (1 + h - m) / h;
+}
+
+GrownVolume dendrite_grown_volume(double theta_rad, double grow_fraction, long n_points, std::uint64_t seed) {
+  const double h = 1.0 / std::tan(0.5 * theta_rad);
+  const double grow = grow_fraction * std::cbrt(6.0 * 8.0 * (1 + h) / kPi);  // d_env -> unit frame
+  const auto faces = dendrite_faces(h);
+  std::mt19937_64 rng(seed);
+  const double L = 1 + h + grow;
+  std::uniform_real_distribution<double> u(-L, L);
+  long in = 0, grown = 0;
+  for (long k = 0; k < n_points; ++k) {
+    const Vector3d p(u(rng), u(rng), u(rng));
+    if (inside_dendrite_envelope(p, h)) {
+      ++in;
+      ++grown;
+      continue;
+    }
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& f : faces) d = std::min(d, triangle_distance(p, f));
+    grown += d <= grow;
+  }
+  // R = 1 + S / I with multinomial counts S (shell) and I (inside); delta-method error.
+  const double S = double(grown - in), I = double(in), n = double(n_points);
+  const double q = S / I;
+  return {1 + q, q * std::sqrt((1 - S / n) / std::max(S, 1.0) + (1 - I / n) / I + 2 / n)};
 }
 
 GrainTemplate make_from_file(const std::string& path, double d_env, int grid_n) {

@@ -4,6 +4,7 @@
 #define GRAINPACK_PRECOMPUTE_DEM_GRAIN_HPP
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,15 @@ struct GrainTemplate {
 // deep the sphere centres lie below the surface, in sphere radii (1: tangent from inside, as the
 // paper; 0: centred on the surface, so the contact shape is the envelope grown by one radius).
 GrainTemplate make_dendrite(double theta_rad, double d_env, int n_target, double inset_fraction = 1);
+// Point p inside the dendrite envelope of the unit frame (cube half-side 1, pyramids of height h).
+bool inside_dendrite_envelope(const Eigen::Vector3d& p, double h);
+// Volume of the dendrite envelope grown by grow_fraction x d_env (every point within that
+// distance of it), over the envelope's own volume: the shape the contact spheres present when they
+// protrude beyond the surface (sphere_inset < 1). Monte Carlo over n_points in the bounding cube.
+struct GrownVolume {
+  double ratio, se;
+};
+GrownVolume dendrite_grown_volume(double theta_rad, double grow_fraction, long n_points, std::uint64_t seed = 1);
 // Globular envelope: the six spheres themselves (Eq. 5).
 GrainTemplate make_globular(double xi, double d_env);
 GrainTemplate make_sphere(double d_env);

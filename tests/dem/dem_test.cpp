@@ -23,15 +23,6 @@ constexpr double kPi = std::numbers::pi;
 
 using test::free_space;
 
-// Inside the dendrite envelope of the unit frame (cube half-side 1, pyramids of height h)?
-bool inside_dendrite(const Vector3d& p, double h) {
-  const Vector3d a = p.cwiseAbs();
-  int ax;
-  const double m = a.maxCoeff(&ax);
-  const double lateral = std::max(a[(ax + 1) % 3], a[(ax + 2) % 3]);
-  return m <= 1 || lateral <= (1 + h - m) / h;
-}
-
 // Two spheres approaching head-on at v0 each; returns the restitution after they separate.
 double collide(double e_set, bool tension = true) {
   Case c = free_space(2);
@@ -98,7 +89,7 @@ TEST(InertiaTest, DendriteAgreesWithMonteCarloOfTheEnvelope) {
   const int n = 1000000;
   for (int k = 0; k < n; ++k) {
     const Vector3d p(u(rng), u(rng), u(rng));
-    if (inside_dendrite(p, h)) {
+    if (inside_dendrite_envelope(p, h)) {
       in += 1;
       r2 += p.squaredNorm();
     }
@@ -122,12 +113,27 @@ TEST(ContactGeometryTest, SphereInsetPlacesTheShell) {
     for (const auto& s : t.spheres) {
       const Vector3d c = s.pos / scale;
       if (inset == 1) {
-        EXPECT_TRUE(inside_dendrite(c, h));
+        EXPECT_TRUE(inside_dendrite_envelope(c, h));
       } else {  // on the surface: just inside it, and outside once pushed out radially
-        EXPECT_TRUE(inside_dendrite(c * (1 - 1e-9), h));
-        EXPECT_FALSE(inside_dendrite(c * (1 + 1e-7), h));
+        EXPECT_TRUE(inside_dendrite_envelope(c * (1 - 1e-9), h));
+        EXPECT_FALSE(inside_dendrite_envelope(c * (1 + 1e-7), h));
       }
     }
+  }
+}
+
+// The rhombic dodecahedron (theta = 90 deg) is convex, so its grown volume is Steiner's
+// polynomial V + S r + M r^2 + 4/3 pi r^3, with M = sum over edges of length x (pi - dihedral) / 2:
+// 24 edges of length sqrt(3) (unit frame) at a dihedral of 120 deg.
+TEST(ContactGeometryTest, GrownVolumeOfTheRhombicDodecahedronIsSteiners) {
+  const double scale = 1.0 / std::cbrt(6 * 16 / kPi);  // unit frame (V = 16) -> d_env = 1
+  const auto t = make_dendrite(kPi / 2, 1.0, 100);
+  const double S = kPi / t.psi, M = 24 * std::sqrt(3.0) * scale * (kPi / 6);
+  for (const double r : {0.0, 0.02, 0.05}) {
+    const double steiner = 1 + (S * r + M * r * r + 4.0 / 3 * kPi * r * r * r) / t.volume;
+    const auto mc = dendrite_grown_volume(kPi / 2, r, 400000, 7);
+    EXPECT_NEAR(mc.ratio, steiner, 4 * mc.se + 1e-12) << r;
+    if (r > 0) EXPECT_LT(mc.se, 0.003);
   }
 }
 
