@@ -133,6 +133,7 @@ Case parse_case(const std::string& text, const std::string& name) {
   std::istringstream in(text);
   std::string raw;
   std::set<std::string> seen;
+  std::map<std::string, int> key_line;  // for errors found after the whole file is read
   int line = 0;
   while (std::getline(in, raw)) {
     ++line;
@@ -150,13 +151,19 @@ Case parse_case(const std::string& text, const std::string& name) {
     const auto it = keys.find(c.key);
     if (it == keys.end()) c.fail("unknown key");
     if (!seen.insert(c.key).second) c.fail("key given twice");
+    key_line[c.key] = line;
     it->second(c);
     cs.echo.emplace_back(c.key, c.value);
   }
   Ctx whole{name, line, "shape", cs.shape};
   if (cs.shape == "file" && cs.sphere_file.empty()) whole.fail("shape = file needs sphere_file");
+  for (const auto& [k, v] : cs.echo)
+    if (k == "sphere_inset" && cs.shape != "dendrite") {
+      Ctx w{name, key_line[k], k, v};
+      w.fail("applies to shape = dendrite only (the other shapes' spheres are the shape itself)");
+    }
   if (cs.stop_scope == "omega" && !cs.sleep) {
-    Ctx w{name, line, "stop_scope", cs.stop_scope};
+    Ctx w{name, key_line["stop_scope"], "stop_scope", cs.stop_scope};
     w.fail("needs sleep = true (the region's rest is decided by its grains sleeping)");
   }
   if (cs.omega_scaled)

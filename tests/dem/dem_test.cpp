@@ -386,8 +386,9 @@ TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
   EXPECT_NE(msg("domain_m = 1 2\n").find("expected 3 numbers"), std::string::npos);
   EXPECT_NE(msg("seed = 1\nseed = 2\n").find("given twice"), std::string::npos);
   EXPECT_NE(msg("sphere_inset = 1.5\n").find("must be in [0, 1]"), std::string::npos);
+  EXPECT_NE(msg("shape = globular\nsphere_inset = 0\nseed = 2\n").find("c.case:2: sphere_inset = '0': applies to shape = dendrite only"), std::string::npos);
   EXPECT_NE(msg("stop_scope = bed\n").find("stop_scope = 'bed': must be all or omega"), std::string::npos);
-  EXPECT_NE(msg("sleep = false\nstop_scope = omega\n").find("needs sleep = true"), std::string::npos);
+  EXPECT_NE(msg("stop_scope = omega\nsleep = false\n").find("c.case:1: stop_scope = 'omega': needs sleep = true"), std::string::npos);
   EXPECT_EQ(msg("shape = sphere # comment\n\nn_grains = 5\n"), "accepted");
 }
 
