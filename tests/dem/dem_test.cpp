@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The DEM engine on scenes of a few grains: contact law, statics, conservation, set-up,
-// tessellation, restart and sleeping.
+// The DEM engine on scenes of a few grains: contact law, statics, contact geometry,
+// conservation, set-up, tessellation, restart, sleeping and the stop rules.
 #include <gtest/gtest.h>
 
 #include <cmath>
