@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
       if (c.shape == "dendrite") {
         // How far the contact shape differs from the envelope whose volume enters g (Eq. 10).
         const double r = t.max_sphere_radius, protrusion = (1 - c.sphere_inset) * r;
-        const auto gv = grainpack::dem::dendrite_grown_volume(c.theta_deg * 3.14159265358979323846 / 180, protrusion / t.d_env, 2000000);
+        const auto gv = grainpack::dem::dendrite_grown_volume(c.theta_deg * std::numbers::pi / 180, protrusion / t.d_env, 2000000);
         std::printf("arm_reach=%.6g m (envelope %.6g m) protrusion=%.6g m grown_volume/envelope=%.4f +- %.4f\n",
                     t.bounding_radius, t.l_env / 2, protrusion, gv.ratio, gv.se);
       }

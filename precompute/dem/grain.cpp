@@ -310,7 +310,7 @@ bool inside_dendrite_envelope(const Vector3d& p, double h) {
 
 GrownVolume dendrite_grown_volume(double theta_rad, double grow_fraction, long n_points, std::uint64_t seed) {
   const double h = 1.0 / std::tan(0.5 * theta_rad);
-  const double grow = grow_fraction * std::cbrt(6.0 * 8.0 * (1 + h) / kPi);  // d_env -> unit frame
+  const double grow = grow_fraction * std::cbrt(6.0 * detail::dendrite_shape(theta_rad).volume / kPi);  // d_env -> unit frame
   const auto faces = dendrite_faces(h);
   std::mt19937_64 rng(seed);
   const double L = 1 + h + grow;

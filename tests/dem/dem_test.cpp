@@ -133,7 +133,9 @@ TEST(ContactGeometryTest, GrownVolumeOfTheRhombicDodecahedronIsSteiners) {
     const double steiner = 1 + (S * r + M * r * r + 4.0 / 3 * kPi * r * r * r) / t.volume;
     const auto mc = dendrite_grown_volume(kPi / 2, r, 400000, 7);
     EXPECT_NEAR(mc.ratio, steiner, 4 * mc.se + 1e-12) << r;
-    if (r > 0) EXPECT_LT(mc.se, 0.003);
+    if (r > 0) {
+      EXPECT_LT(mc.se, 0.003);
+    }
   }
 }
 
