@@ -10,6 +10,9 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <algorithm>
+
+#include "liquid.hpp"
 
 namespace grainpack::dem {
 namespace {
@@ -129,6 +132,29 @@ Case parse_case(const std::string& text, const std::string& name) {
       {"vtk", [&](const Ctx& c) { cs.vtk = boolean(c); }},
       {"progress_wall_s", [&](const Ctx& c) { cs.progress_wall_s = positive(c); }},
       {"trace_every_s", [&](const Ctx& c) { cs.trace_every_s = nonneg(c); }},
+      {"fluid", [&](const Ctx& c) {
+         static const std::set<std::string> ok = {"none", "glycerol", "glycerol_water", "water", "air", "custom", "groups"};
+         if (!ok.count(c.value)) c.fail("unknown fluid (none, glycerol, glycerol_water, water, air, custom, groups)");
+         cs.fluid = c.value; }},
+      {"fluid_density_kg_m3", [&](const Ctx& c) { cs.fluid_density_kg_m3 = positive(c); }},
+      {"fluid_viscosity_pa_s", [&](const Ctx& c) { cs.fluid_viscosity_pa_s = positive(c); }},
+      {"stokes_number", [&](const Ctx& c) { cs.stokes_number = positive(c); }},
+      {"density_ratio", [&](const Ctx& c) { cs.density_ratio = positive(c); if (cs.density_ratio >= 1) c.fail("must be < 1 (rho_f / rho_s: the grains must sink)"); }},
+      {"added_mass_coefficient", [&](const Ctx& c) { cs.added_mass_coefficient = nonneg(c); }},
+      {"drag_law", [&](const Ctx& c) {
+         if (c.value != "none" && c.value != "stokes" && c.value != "appendix_a") c.fail("must be none, stokes or appendix_a");
+         cs.drag_law = c.value; }},
+      {"hindered", [&](const Ctx& c) { cs.hindered = boolean(c); }},
+      {"slab_height_d", [&](const Ctx& c) { cs.slab_height_d = positive(c); }},
+      {"lubrication", [&](const Ctx& c) {
+         if (c.value != "none" && c.value != "legendre") c.fail("must be none or legendre");
+         cs.lubrication = c.value; }},
+      {"wall_friction", [&](const Ctx& c) { cs.wall_friction = nonneg(c); }},
+      {"rolling_friction", [&](const Ctx& c) { cs.rolling_friction = nonneg(c); }},
+      {"release", [&](const Ctx& c) {
+         if (c.value != "rest" && c.value != "terminal" && c.value != "free_fall") c.fail("must be rest, terminal or free_fall");
+         cs.release = c.value; }},
+      {"release_drop_m", [&](const Ctx& c) { cs.release_drop_m = positive(c); }},
   };
   std::istringstream in(text);
   std::string raw;
@@ -168,6 +194,49 @@ Case parse_case(const std::string& text, const std::string& name) {
   }
   if (cs.omega_scaled)
     for (double& v : cs.omega_m) v *= cs.d_env_m;
+  // The liquid: which keys go with which fluid, and the liquid-free model's background drag.
+  auto given = [&](const char* k) { return key_line.count(k) > 0; };
+  auto at = [&](const char* k) {
+    const auto it = std::find_if(cs.echo.begin(), cs.echo.end(), [&](const auto& e) { return e.first == k; });
+    return Ctx{name, key_line[k], k, it == cs.echo.end() ? "" : it->second};
+  };
+  if (cs.fluid == "none") {
+    for (const char* k : {"fluid_density_kg_m3", "fluid_viscosity_pa_s", "stokes_number", "density_ratio", "added_mass_coefficient",
+                          "drag_law", "hindered", "slab_height_d", "lubrication"})
+      if (given(k)) at(k).fail("applies only with a liquid (set fluid)");
+    if (cs.release == "terminal") at("release").fail("needs a liquid (set fluid): the settling speed is the liquid's");
+  } else {
+    if (given("drag_time_s") && cs.drag_time_s > 0)
+      at("drag_time_s").fail("is the liquid-free model's background drag; with fluid set the liquid's drag applies");
+    cs.drag_time_s = 0;
+    const bool custom = cs.fluid == "custom", groups = cs.fluid == "groups";
+    for (const char* k : {"fluid_density_kg_m3", "fluid_viscosity_pa_s"})
+      if (given(k) != custom) {
+        Ctx w = given(k) ? at(k) : Ctx{name, line, "fluid", cs.fluid};
+        w.fail(custom ? std::string("fluid = custom needs ") + k : std::string("applies only with fluid = custom"));
+      }
+    for (const char* k : {"stokes_number", "density_ratio"})
+      if (given(k) != groups) {
+        Ctx w = given(k) ? at(k) : Ctx{name, line, "fluid", cs.fluid};
+        w.fail(groups ? std::string("fluid = groups needs ") + k : std::string("applies only with fluid = groups"));
+      }
+    if (custom && !(cs.fluid_density_kg_m3 < cs.density_kg_m3))
+      at("fluid_density_kg_m3").fail("must be below density_kg_m3 (the grains must sink)");
+    if (!groups && !custom) {
+      try {
+        const auto f = fluid_preset(cs.fluid);
+        if (!(f.density_kg_m3 < cs.density_kg_m3)) at("fluid").fail("is denser than the grains (density_kg_m3)");
+      } catch (const std::invalid_argument& e) {
+        at("fluid").fail(e.what());
+      }
+    }
+    try {
+      resolve_liquid(cs);
+    } catch (const std::invalid_argument& e) {
+      at(groups ? "stokes_number" : "fluid").fail(e.what());
+    }
+  }
+  if (given("release_drop_m") && cs.release != "free_fall") at("release_drop_m").fail("applies only with release = free_fall");
   const auto& o = cs.omega_m;
   if (!(o[0] < o[1] && o[2] < o[3] && o[4] < o[5])) {
     Ctx w{name, line, "omega", ""};
@@ -189,6 +258,8 @@ Case read_case(const std::string& path) {
   }
   return c;
 }
+
+bool has_liquid(const Case& c) { return c.fluid != "none"; }
 
 std::uint64_t case_hash(const Case& c) {
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the normalised key = value text

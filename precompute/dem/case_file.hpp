@@ -66,11 +66,27 @@ struct Case {
   bool vtk = true;
   double progress_wall_s = 2;
   double trace_every_s = 0;        // > 0: g in Omega every this many simulated seconds -> PREFIX.trace.tsv
+  // liquid (none: the paper's model, with the background drag drag_time_s)
+  std::string fluid = "none";      // none | glycerol | glycerol_water | water | air (Table III) | custom | groups
+  double fluid_density_kg_m3 = 0;  // custom; otherwise filled from the preset or the groups
+  double fluid_viscosity_pa_s = 0;
+  double stokes_number = 0;        // fluid = groups: St by Eq. 9 ...
+  double density_ratio = 0;        // ... and rho_f / rho_s; the viscosity is solved for
+  double added_mass_coefficient = 0.5;  // C_m of a sphere
+  std::string drag_law = "appendix_a";  // none | stokes | appendix_a (Oseen / Mikhailov-Freire)
+  bool hindered = true;            // collective settling: liquid velocity of zero net flux, Di Felice voidage
+  double slab_height_d = 1;        // slab height for the liquid velocity and voidage, in d_env
+  std::string lubrication = "legendre";  // none | legendre: restitution = restitution x exp(-35 / St_impact)
+  double wall_friction = 0;        // Coulomb coefficient between grains and walls
+  double rolling_friction = 0;     // rolling resistance coefficient (torque mu_r R f_n per sphere contact)
+  std::string release = "rest";    // rest | terminal (single-grain settling speed) | free_fall (from release_drop_m)
+  double release_drop_m = 0.5;     // free-fall drop before the grains reach the fill region (Eq. A2's h)
 
   // The normalised key = value text, for the result file and the checkpoint hash.
   std::vector<std::pair<std::string, std::string>> echo;
 };
 
+bool has_liquid(const Case& c);
 // Parses a case file; errors name the file, line, key and value.
 Case read_case(const std::string& path);
 Case parse_case(const std::string& text, const std::string& name);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "liquid.hpp"
 #include "system.hpp"
 #include "table.hpp"
 
@@ -78,6 +79,19 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
   o << "  \"chi\": " << r.chi << ",\n  \"psi\": " << r.psi << ",\n  \"d_env_m\": " << r.d_env << ",\n  \"v_env_m3\": " << r.v_env
     << ",\n  \"n_contact_spheres\": " << r.n_spheres << ",\n";
   o << "  \"bed_height_m\": " << r.bed_height << ",\n";
+  if (has_liquid(c)) {
+    // The case in physical units and by its groups (St by Eq. 9 on the case's own grain and fluid).
+    const Groups gr = case_groups(c);
+    o << "  \"liquid\": {\"fluid\": \"" << json_escape(c.fluid) << "\", \"fluid_density_kg_m3\": " << c.fluid_density_kg_m3
+      << ", \"fluid_viscosity_pa_s\": " << c.fluid_viscosity_pa_s << ", \"drag_law\": \"" << c.drag_law
+      << "\", \"hindered\": " << (c.hindered ? "true" : "false") << ", \"lubrication\": \"" << c.lubrication
+      << "\", \"added_mass_coefficient\": " << c.added_mass_coefficient << ", \"release\": \"" << c.release << "\"},\n";
+    o << "  \"groups\": {\"stokes_number\": " << gr.stokes << ", \"density_ratio\": " << gr.density_ratio
+      << ", \"v_sed_m_s\": " << gr.v_sed << ", \"reynolds\": " << gr.re << ", \"v_sed_from\": \""
+      << (gr.free_fall ? "free fall, Eq. A2" : "settling, Eq. A1") << "\", \"friction\": " << c.friction
+      << ", \"wall_friction\": " << c.wall_friction << ", \"rolling_friction\": " << c.rolling_friction
+      << ", \"restitution_dry\": " << c.restitution << ", \"chi\": " << r.chi << "},\n";
+  }
   o << "  \"run\": {\"steps\": " << r.steps << ", \"sim_time_s\": " << r.sim_time << ", \"wall_time_s\": " << r.wall_time
     << ", \"dt_s\": " << r.dt << ", \"max_overlap_fraction\": " << r.max_overlap_frac
     << ", \"max_unbalanced_force_over_weight\": " << r.max_unbalanced
@@ -203,7 +217,7 @@ RunResult run_case(const Case& c, bool quiet) {
   } else {
     sys.initialise();
   }
-  const double weight = sys.mass() * c.gravity_m_s2;
+  const double weight = sys.buoyant_weight();
   Trace trace(c, sys, r.resumed);
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
   const int n = c.n_grains;
@@ -262,7 +276,9 @@ RunResult run_case(const Case& c, bool quiet) {
         for (const auto& b : sys.bodies()) z_top = std::max(z_top, b.x.z());
         const double bed = n * sys.grain().volume / (c.domain_m[0] * c.domain_m[1] * 0.6), h = z_top - bed;
         if (h > 0) {
-          const double fall = c.drag_time_s > 0 ? h / (c.gravity_m_s2 * c.drag_time_s) : std::sqrt(2 * h / c.gravity_m_s2);
+          const double v_sed = has_liquid(c) ? case_groups(c).v_sed : 0;
+          const double fall = v_sed > 0 ? h / v_sed
+                              : c.drag_time_s > 0 ? h / (c.gravity_m_s2 * c.drag_time_s) : std::sqrt(2 * h / c.gravity_m_s2);
           eta = fall * el / sys.stats().time;
           bound = ">";
         }

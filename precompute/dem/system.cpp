@@ -10,6 +10,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "hydro.hpp"  // the library's settling speed and free fall, for the release
+#include "lubrication.hpp"
 #include "table.hpp"  // write_file_atomic
 
 namespace grainpack::dem {
@@ -76,21 +78,29 @@ double dashpot_for_restitution(double e, double m_eff, double k) {
 System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tmpl)) {
   mass_ = case_.density_kg_m3 * tmpl_.volume;
   inertia_ = mass_ * tmpl_.inertia_per_mass;
+  liquid_ = make_liquid(case_, tmpl_.volume);
+  m_trans_ = liquid_.translational_mass;  // = mass_ without a liquid
   // A contact at lever arm R sees the mass 1 / (1/m + R^2/I): a tip contact of a dendrite sees
   // a fraction of the grain mass, so the step is set by it.
   const double lever = tmpl_.bounding_radius;
-  const double m_contact = 1.0 / (1.0 / mass_ + lever * lever / inertia_.minCoeff());
+  const double m_contact = 1.0 / (1.0 / m_trans_ + lever * lever / inertia_.minCoeff());
   kn_ = case_.kn_n_m;
   kw_ = case_.wall_stiffness_ratio * kn_;
   // Damping ratio of the restitution (1 at e = 0); each contact's dashpot is then set from the
   // mass that contact moves (forces_on), so e holds at every contact.
   damping_ratio_ = 0.5 * dashpot_for_restitution(case_.restitution, 1.0, 1.0);
   const double tc = std::min({contact_time(0.5 * m_contact, kn_), contact_time(m_contact, kw_),
-                              contact_time(mass_, 10.0 * kn_)});
+                              contact_time(m_trans_, 10.0 * kn_)});
   dt_ = case_.dt_s > 0 ? case_.dt_s : case_.dt_fraction * tc;
   kt_ = case_.tangential_stiffness_ratio * kn_;
-  if (case_.friction > 0 && (case_.n_grains >= (1 << 20) || tmpl_.spheres.size() >= (1u << 12)))
-    throw std::runtime_error("friction: at most 1048575 grains of 4095 contact spheres each (spring keys)");
+  if (liquid_.on) {
+    drag_ = DragModel{drag_law_from(case_.drag_law), case_.hindered, liquid_.rho_f, liquid_.mu, liquid_.d};
+    lubrication_ = case_.lubrication == "legendre";
+  }
+  memory_ = case_.friction > 0 || case_.wall_friction > 0 || lubrication_;
+  if (memory_ && (static_cast<std::uint64_t>(case_.n_grains) >= kWallBase || tmpl_.spheres.size() >= (1u << 12)))
+    throw std::runtime_error("friction or lubrication: at most " + std::to_string(kWallBase - 1) +
+                             " grains of 4095 contact spheres each (contact keys)");
   skin_ = case_.list_skin * tmpl_.max_sphere_radius;  // lists live while no grain moves skin/2
   cell_ = 2.0 * tmpl_.bounding_radius + skin_;
 }
@@ -198,6 +208,13 @@ void System::initialise() {
       throw std::runtime_error("random sequential addition placed only " + std::to_string(g) + " of " +
                                std::to_string(n) + " grains: enlarge domain_m or fill_height_m");
   }
+  // Release speed: at rest, at the single-grain settling speed (the grains enter the region from
+  // a column long enough to reach it), or after a free fall from release_drop_m (Eq. A2): the
+  // part of the column they cross unhindered is skipped, not simulated.
+  double v0 = 0;
+  if (case_.release == "free_fall") v0 = grainpack::detail::free_fall_velocity(case_.gravity_m_s2, case_.release_drop_m);
+  if (case_.release == "terminal") v0 = case_groups(case_).v_sed;
+  for (auto& b : bodies_) b.v = Vector3d(0, 0, -v0);
   for (std::size_t g = 0; g < n; ++g) update_world(g);
   stats_ = Stats{};
 }
@@ -296,7 +313,7 @@ template <bool kAll>
 void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, std::int64_t& n_contacts) {
   const Body& A = bodies_[a];
   const double Rb = tmpl_.bounding_radius;
-  F = Vector3d(0, 0, -mass_ * case_.gravity_m_s2);
+  F = Vector3d(0, 0, -liquid_.buoyant_weight);
   T = Vector3d::Zero();
   const Vector3d wa = omega_[a];
   const NeighbourList& nl = lists_[a];
@@ -339,24 +356,31 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
       // contacts that see a small fraction of the grain mass.
       const Vector3d ca = arm_a.cross(n), cb = (cp - B.x).cross(n);
       const Matrix3d& Ia = inv_inertia_world_[a];
-      double inv_m = 1.0 / mass_ + ca.dot(Ia * ca);
-      if (!B.asleep) inv_m += 1.0 / mass_ + cb.dot(inv_inertia_world_[b] * cb);
-      const double f_kv = kn_ * delta - share * damping_ratio_ * 2.0 * std::sqrt(kn_ / inv_m) * vn;
+      double inv_m = 1.0 / m_trans_ + ca.dot(Ia * ca);
+      if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(inv_inertia_world_[b] * cb);
+      // Contact memory: both grains of a pair read the same stored record; the lower index
+      // (or the awake one of the two) stores the update.
+      const bool a_lo = a < b;
+      std::uint64_t key = 0;
+      const Spring* stored = nullptr;
+      if (memory_) {
+        key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
+        stored = find_spring(key);
+      }
+      const double zeta = !lubrication_ ? damping_ratio_ : stored ? stored->zeta : impact_damping_ratio(-vn);
+      const double f_kv = kn_ * delta - share * zeta * 2.0 * std::sqrt(kn_ / inv_m) * vn;
       const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
       F -= f * n;
       T -= arm_a.cross(f * n);
+      Vector3d xi = Vector3d::Zero();
       if (case_.friction > 0) {
         // Tangential spring-dashpot capped by Coulomb's mu f_n (Cundall & Strack, Geotechnique
-        // 29, 47 (1979)). Both grains of a pair compute the same spring from the same stored
-        // state; the lower index (or the awake one of the two) stores the update.
-        const bool a_lo = a < b;
-        const std::uint64_t key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
-        const Vector3d* stored = find_spring(key);
-        Vector3d xi = stored ? (a_lo ? *stored : Vector3d(-*stored)) : Vector3d::Zero();
+        // 29, 47 (1979)).
+        if (stored) xi = a_lo ? stored->xi : Vector3d(-stored->xi);
         xi -= xi.dot(n) * n;  // keep it in the current tangent plane
         const Vector3d vrel = vb - va, vt = vrel - vrel.dot(n) * n;
         if (!kAll) xi += vt * dt_;
-        const double gt = 0.5 * share * damping_ratio_ * 2.0 * std::sqrt(kn_ / inv_m);
+        const double gt = 0.5 * share * zeta * 2.0 * std::sqrt(kn_ / inv_m);
         Vector3d ft = kt_ * xi + gt * vt;  // on a: dragged along by b
         const double cap = case_.friction * std::max(0.0, f), ftn = ft.norm();
         if (ftn > cap) {  // sliding: the spring holds just the Coulomb force
@@ -365,8 +389,9 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
         }
         F += ft;
         T += arm_a.cross(ft);
-        if (!kAll && (a_lo || B.asleep)) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi)});
       }
+      if (case_.rolling_friction > 0) T += rolling_torque(wa - wb, ri * rj / (ri + rj), std::max(0.0, f));
+      if (memory_ && !kAll && (a_lo || B.asleep)) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), zeta});
       max_ovl = std::max(max_ovl, delta / std::min(ri, rj));
       ++n_contacts;
       // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
@@ -409,13 +434,41 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
               continue;
             }
             const Vector3d arm = p - normals[w] * (r - 0.5 * delta) - A.x;
-            const double vn = (A.v + wa.cross(arm)).dot(normals[w]);
+            const Vector3d vc = A.v + wa.cross(arm);
+            const double vn = vc.dot(normals[w]);  // > 0: leaving the wall
             const Vector3d cw = arm.cross(normals[w]);
-            const double inv_m = 1.0 / mass_ + cw.dot(inv_inertia_world_[a] * cw);
-            const double f_kv = kw_ * delta - share[w] * damping_ratio_ * 2.0 * std::sqrt(kw_ / inv_m) * vn;
+            const double inv_m = 1.0 / m_trans_ + cw.dot(inv_inertia_world_[a] * cw);
+            std::uint64_t key = 0;
+            const Spring* stored = nullptr;
+            if (memory_) {
+              key = spring_key(a, kWallBase + w, k, 0);
+              stored = find_spring(key);
+            }
+            const double zeta = !lubrication_ ? damping_ratio_ : stored ? stored->zeta : impact_damping_ratio(-vn);
+            const double f_kv = kw_ * delta - share[w] * zeta * 2.0 * std::sqrt(kw_ / inv_m) * vn;
             const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
             F += f * normals[w];
             T += arm.cross(f * normals[w]);
+            Vector3d xi = Vector3d::Zero();
+            if (case_.wall_friction > 0) {
+              // As between grains, the wall standing still: the grain's contact point slides.
+              const Vector3d& nw = normals[w];
+              if (stored) xi = stored->xi - stored->xi.dot(nw) * nw;
+              const Vector3d vt = -(vc - vn * nw);  // the wall relative to the grain
+              if (!kAll) xi += vt * dt_;
+              const double ktw = case_.tangential_stiffness_ratio * kw_;
+              const double gt = 0.5 * share[w] * zeta * 2.0 * std::sqrt(kw_ / inv_m);
+              Vector3d ft = ktw * xi + gt * vt;
+              const double cap = case_.wall_friction * std::max(0.0, f), ftn = ft.norm();
+              if (ftn > cap) {
+                ft *= ftn > 0 ? cap / ftn : 0.0;
+                xi = (ft - gt * vt) / ktw;
+              }
+              F += ft;
+              T += arm.cross(ft);
+            }
+            if (case_.rolling_friction > 0) T += rolling_torque(wa, r, std::max(0.0, f));
+            if (memory_ && !kAll) springs_out_[a].push_back({key, xi, zeta});
             max_ovl = std::max(max_ovl, delta / r);
           }
         }
@@ -425,7 +478,7 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
         for (int w = 0; w < 5; ++w) share[w] = n_wall[w] > 0 ? 1.0 / std::sqrt(static_cast<double>(n_wall[w])) : 0.0;
       }
     }
-    const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * mass_);
+    const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * m_trans_);
     const double cg[5] = {A.x.x(), L[0] - A.x.x(), A.x.y(), L[1] - A.x.y(), A.x.z()};
     static const Vector3d cn[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
                                    Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
@@ -453,23 +506,37 @@ void System::step() {
     if (!bodies_[g].asleep) forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts);
   stats_.max_overlap_frac = max_ovl;
   stats_.contact_evals += contacts;
-  if (case_.friction > 0) merge_springs();
+  if (memory_) merge_springs();
   if (max_ovl > case_.max_overlap_fraction)
     throw std::runtime_error("overlap reached " + std::to_string(max_ovl) + " of a sphere radius (limit " +
                              std::to_string(case_.max_overlap_fraction) +
                              "): contacts too soft or time step too large; raise kn_n_m or lower dt_fraction");
   const double decay = case_.drag_time_s > 0 ? std::exp(-dt_ / case_.drag_time_s) : 1.0;
-  const double weight = mass_ * case_.gravity_m_s2;
+  const double weight = liquid_.buoyant_weight;
+  if (liquid_.on && case_.hindered) {
+    // The liquid's voidage and velocity from this step's grain positions and velocities.
+    slab_z_.resize(bodies_.size());
+    slab_vz_.resize(bodies_.size());
+    for (std::size_t g = 0; g < bodies_.size(); ++g) {
+      slab_z_[g] = bodies_[g].x.z();
+      slab_vz_[g] = bodies_[g].v.z();
+    }
+    slabs_.build(slab_z_, slab_vz_, tmpl_.volume, case_.domain_m[0] * case_.domain_m[1], case_.slab_height_d * case_.d_env_m);
+  }
   const double Rb = tmpl_.bounding_radius;
   int bad = -1;
 #pragma omp parallel for schedule(static) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
     Body& b = bodies_[g];
     if (b.asleep) continue;
-    // Symplectic Euler, with the drag of the liquid applied as an exact exponential decay.
-    b.v = (b.v + force_[g] * (dt_ / mass_)) * decay;
-    b.x += b.v * dt_;
-    b.L = (b.L + torque_[g] * dt_) * decay;
+    if (liquid_.on) {
+      liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
+    } else {
+      // Symplectic Euler, with the background drag applied as an exact exponential decay.
+      b.v = (b.v + force_[g] * (dt_ / mass_)) * decay;
+      b.x += b.v * dt_;
+      b.L = (b.L + torque_[g] * dt_) * decay;
+    }
     const Vector3d w = omega(b);
     const double angle = w.norm() * dt_;
     if (angle > 0) {
@@ -508,10 +575,50 @@ void System::step() {
   stats_.time += dt_;
 }
 
-const Vector3d* System::find_spring(std::uint64_t key) const {
+const System::Spring* System::find_spring(std::uint64_t key) const {
   const auto it = std::lower_bound(springs_.begin(), springs_.end(), key,
                                    [](const Spring& s, std::uint64_t k) { return s.key < k; });
-  return it != springs_.end() && it->key == key ? &it->xi : nullptr;
+  return it != springs_.end() && it->key == key ? &*it : nullptr;
+}
+
+double System::impact_damping_ratio(double vn_approach) const {
+  const double st = impact_stokes(liquid_.rho_s, liquid_.rho_f, liquid_.added_mass_coefficient, liquid_.d,
+                                  std::max(0.0, vn_approach), liquid_.mu);
+  return damping_ratio_for_restitution(wet_restitution(case_.restitution, st));
+}
+
+Vector3d System::rolling_torque(const Vector3d& w_rel, double r_eff, double f_n) const {
+  // Constant resisting torque mu_r r_eff f_n against the relative rolling (Ai et al., Powder
+  // Technol. 206, 269 (2011), model A), made viscous below the rate it would stop within ten
+  // steps, so that it never reverses the rotation it resists.
+  const double m_r = case_.rolling_friction * r_eff * f_n, w = w_rel.norm();
+  if (m_r <= 0 || w == 0) return Vector3d::Zero();
+  const double w_c = 10.0 * m_r * dt_ / inertia_.minCoeff();
+  return -m_r / std::max(w, w_c) * w_rel;
+}
+
+// One step of grain g in the liquid: the drag F_d = beta (u - v) relative to the local liquid
+// velocity, with beta frozen at the step's start, integrated exactly with the other forces
+// (exponential Euler): v' = v + (F + beta (u - v)) dt/m phi(beta dt/m), phi(a) = (1 - e^-a)/a.
+// Stable and exact in the overdamped limit however short the relaxation time m/beta is, and the
+// symplectic Euler of the dry model when beta -> 0. m includes the added mass.
+void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
+  Body& b = bodies_[g];
+  const double m = liquid_.translational_mass;
+  Vector3d u = Vector3d::Zero();
+  double eps = 1;
+  if (case_.hindered) {
+    eps = slabs_.voidage(b.x.z());
+    u.z() = slabs_.liquid_velocity(b.x.z());
+  }
+  const Vector3d slip = u - b.v;
+  const double beta = drag_.beta(slip.norm(), eps);
+  auto phi = [](double a) { return a > 1e-8 ? -std::expm1(-a) / a : 1.0 - 0.5 * a; };
+  b.v += (F + beta * slip) * (dt_ / m * phi(beta * dt_ / m));
+  b.x += b.v * dt_;
+  // Stokes torque -pi mu d^3 omega on the equivalent sphere, exact for the mean moment of inertia.
+  const double I = inertia_.mean(), beta_r = liquid_.rotational_drag;
+  b.L += (T - beta_r * omega_[g]) * (dt_ * phi(beta_r * dt_ / I));
 }
 
 // The springs after a force pass: those written by it (touching pairs with an awake grain) and
@@ -519,8 +626,10 @@ const Vector3d* System::find_spring(std::uint64_t key) const {
 void System::merge_springs() {
   std::vector<Spring>& next = springs_next_;  // reused: no allocation per step
   next.clear();
-  for (const auto& s : springs_)
-    if (bodies_[s.key >> 44].asleep && bodies_[(s.key >> 24) & 0xFFFFF].asleep) next.push_back(s);
+  for (const auto& s : springs_) {
+    const std::uint64_t hi = (s.key >> 24) & 0xFFFFF;
+    if (bodies_[s.key >> 44].asleep && (hi >= kWallBase || bodies_[hi].asleep)) next.push_back(s);
+  }
   for (auto& out : springs_out_) {
     next.insert(next.end(), out.begin(), out.end());
     out.clear();
@@ -605,7 +714,9 @@ std::vector<Vector3d> System::unbalanced_forces() {
 
 // ---- checkpoint ------------------------------------------------------------------------------
 namespace {
-constexpr char kMagic[8] = {'G', 'P', 'D', 'E', 'M', 'C', 'K', '1'};
+// K2: contact records carry their impact damping ratio (K1: friction springs only; still read).
+constexpr char kMagic[8] = {'G', 'P', 'D', 'E', 'M', 'C', 'K', '2'};
+constexpr char kMagicV1[8] = {'G', 'P', 'D', 'E', 'M', 'C', 'K', '1'};
 template <class T>
 void put(std::string& s, const T& v) {
   s.append(reinterpret_cast<const char*>(&v), sizeof v);
@@ -638,11 +749,12 @@ void System::save(const std::string& path) const {
     put(s, b.asleep);
     put(s, b.calm_steps);
   }
-  if (case_.friction > 0) {  // (frictionless checkpoints keep the earlier layout)
+  if (memory_) {  // (checkpoints without contact memory keep the earlier layout)
     put(s, static_cast<std::uint64_t>(springs_.size()));
     for (const auto& sp : springs_) {
       put(s, sp.key);
       for (int k = 0; k < 3; ++k) put(s, sp.xi[k]);
+      put(s, sp.zeta);
     }
   }
   std::uint64_t sum = 1469598103934665603ULL;
@@ -655,14 +767,15 @@ bool System::is_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[8] = {};
   in.read(head, 8);
-  return in.gcount() == 8 && std::memcmp(head, kMagic, 8) == 0;
+  return in.gcount() == 8 && (std::memcmp(head, kMagic, 8) == 0 || std::memcmp(head, kMagicV1, 8) == 0);
 }
 
 void System::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open checkpoint");
   const std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (s.size() < 16 || std::memcmp(s.data(), kMagic, 8) != 0) throw std::runtime_error(path + ": not a grainpack DEM checkpoint");
+  const bool v1 = s.size() >= 16 && std::memcmp(s.data(), kMagicV1, 8) == 0;
+  if (s.size() < 16 || (std::memcmp(s.data(), kMagic, 8) != 0 && !v1)) throw std::runtime_error(path + ": not a grainpack DEM checkpoint");
   std::uint64_t sum = 1469598103934665603ULL;
   for (std::size_t k = 0; k + 8 < s.size() + 0 && k < s.size() - 8; ++k) sum = (sum ^ static_cast<unsigned char>(s[k])) * 1099511628211ULL;
   std::uint64_t stored;
@@ -694,14 +807,17 @@ void System::load(const std::string& path) {
     get(s, pos, b.calm_steps, path);
   }
   reset_derived();
-  if (case_.friction > 0) {
+  if (memory_) {
     std::uint64_t ns;
     get(s, pos, ns, path);
-    if (ns > (s.size() - pos) / 32) throw std::runtime_error(path + ": checkpoint truncated (springs)");
+    const std::size_t record = v1 ? 32 : 40;
+    if (ns > (s.size() - pos) / record) throw std::runtime_error(path + ": checkpoint truncated (springs)");
     springs_.resize(ns);
     for (auto& sp : springs_) {
       get(s, pos, sp.key, path);
       for (int k = 0; k < 3; ++k) get(s, pos, sp.xi[k], path);
+      sp.zeta = damping_ratio_;
+      if (!v1) get(s, pos, sp.zeta, path);
     }
   }
   for (std::size_t g = 0; g < n; ++g) update_world(g);

@@ -12,7 +12,10 @@
 #include <vector>
 
 #include "case_file.hpp"
+#include "collective.hpp"
+#include "drag.hpp"
 #include "grain.hpp"
+#include "liquid.hpp"
 
 namespace grainpack::dem {
 
@@ -53,6 +56,10 @@ class System {
   const Case& config() const { return case_; }
   const GrainTemplate& grain() const { return tmpl_; }
   double mass() const { return mass_; }
+  // Weight less buoyancy (the dry weight without a liquid), N: what a resting grain's contacts carry.
+  double buoyant_weight() const { return liquid_.buoyant_weight; }
+  const Liquid& liquid() const { return liquid_; }
+  const SlabField& slabs() const { return slabs_; }
   double dt() const { return dt_; }
   std::vector<Body>& bodies() { return bodies_; }
   const std::vector<Body>& bodies() const { return bodies_; }
@@ -87,11 +94,25 @@ class System {
   void forces_on(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl,
                  std::int64_t& n_contacts);
   Eigen::Vector3d omega(const Body& b) const;
+  // Damping ratio of a contact that began at normal approach speed vn_approach (lubrication:
+  // the wet restitution of that impact; otherwise the case's restitution).
+  double impact_damping_ratio(double vn_approach) const;
+  // Rolling resistance torque on a grain at a contact of effective radius r_eff carrying normal
+  // force f_n, for relative angular velocity w_rel (its own minus the partner's).
+  Eigen::Vector3d rolling_torque(const Eigen::Vector3d& w_rel, double r_eff, double f_n) const;
+  void liquid_step(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T);
 
   Case case_;
   GrainTemplate tmpl_;
-  double mass_ = 0, dt_ = 0, kn_ = 0, kw_ = 0, damping_ratio_ = 1;
+  double mass_ = 0, m_trans_ = 0, dt_ = 0, kn_ = 0, kw_ = 0, damping_ratio_ = 1;
   Eigen::Vector3d inertia_;  // principal moments, kg m^2
+  Liquid liquid_;            // buoyancy, added mass (off: dry weight, grain mass)
+  DragModel drag_;
+  SlabField slabs_;          // collective settling: voidage and liquid velocity by height
+  std::vector<double> slab_z_, slab_vz_;  // scratch for slabs_
+  bool lubrication_ = false;
+  // Per-contact memory (tangential spring, impact damping): friction, wall friction or lubrication.
+  bool memory_ = false;
   std::vector<Body> bodies_;
   std::vector<std::vector<Eigen::Vector3d>> world_;  // cached sphere centres per grain
   std::vector<std::vector<Eigen::Vector3d>> world_clusters_;  // cached cluster centres
@@ -124,22 +145,26 @@ class System {
   int cx_ = 0, cy_ = 0, cz_ = 0;
   std::vector<int> cell_start_, cell_items_;
   Stats stats_;
-  // Coulomb friction (friction > 0): the tangential spring of each touching sphere pair between
-  // grains, the pair's accumulated tangential displacement (of the higher-index grain's sphere
-  // relative to the lower's, in the tangent plane), sorted by spring_key. Each step writes the
-  // springs of touching pairs anew (a pair that separates loses its spring); pairs of two
-  // sleepers keep theirs. Walls stay frictionless.
+  // Contact memory (memory_): for each touching sphere pair between grains, or sphere and wall,
+  // the tangential spring of Coulomb friction (the pair's accumulated tangential displacement, of
+  // the higher-index grain's sphere relative to the lower's, in the tangent plane) and the damping
+  // ratio set at its impact, sorted by spring_key. Each step writes the records of touching pairs
+  // anew (a pair that separates loses its record); pairs of two sleepers, and a sleeper's wall
+  // contacts, keep theirs.
   struct Spring {
     std::uint64_t key;
     Eigen::Vector3d xi;
+    double zeta;  // damping ratio fixed at the impact that began the contact
   };
   std::vector<Spring> springs_, springs_next_;     // (next: merge scratch, kept for its capacity)
   std::vector<std::vector<Spring>> springs_out_;  // per grain: the springs it wrote this step
   double kt_ = 0;                                 // tangential spring stiffness, N/m
-  const Eigen::Vector3d* find_spring(std::uint64_t key) const;
+  const Spring* find_spring(std::uint64_t key) const;
   void merge_springs();
 };
 
+// Walls in contact keys: grain index kWallBase + w (w = 0..4: x = 0, x = Lx, y = 0, y = Ly, floor).
+inline constexpr std::uint64_t kWallBase = (1u << 20) - 8;
 // Grain pair (lo < hi) and their sphere indices in 20 + 20 + 12 + 12 bits.
 inline std::uint64_t spring_key(std::uint64_t lo, std::uint64_t hi, std::uint64_t s_lo, std::uint64_t s_hi) {
   return lo << 44 | hi << 24 | s_lo << 12 | s_hi;

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The liquid's forces, each against its analytic value: terminal speed (Appendix A), buoyant
+// rest, the exact drag step at a relaxation time far below the step, the wet rebound law,
+// hindered settling (Richardson-Zaki), and the dimensionless inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "case_file.hpp"
+#include "drag.hpp"
+#include "grain.hpp"
+#include "hydro.hpp"
+#include "liquid.hpp"
+#include "lubrication.hpp"
+#include "scenes.hpp"
+#include "system.hpp"
+
+namespace {
+
+using namespace grainpack::dem;
+using Eigen::Vector3d;
+constexpr double kPi = std::numbers::pi;
+
+// One free sphere of the experiments (5.92 mm, 1391 kg/m3) in a Table III fluid, far from walls.
+Case sphere_in(const std::string& fluid) {
+  Case c = test::free_space(1);
+  c.d_env_m = 5.92e-3;
+  c.density_kg_m3 = 1391;
+  c.domain_m = {0.1, 0.1, 10.0};
+  c.gravity_m_s2 = 9.81;
+  c.fluid = fluid;
+  c.hindered = false;
+  resolve_liquid(c);
+  return c;
+}
+
+TEST(LiquidTest, SingleGrainReachesTheLibrarysSettlingSpeed) {
+  // Stokes regime (glycerol, Re 0.013) and the Mikhailov-Freire branch (glycerol-water, Re 6.3):
+  // the DEM's drag and the library's Eq. A1 are one definition.
+  for (const char* fluid : {"glycerol", "glycerol_water"}) {
+    Case c = sphere_in(fluid);
+    System s(c, make_sphere(c.d_env_m));
+    s.initialise();
+    s.bodies()[0].x = Vector3d(0.05, 0.05, 9.0);
+    s.bodies()[0].v.setZero();
+    const auto ref = grainpack::detail::settling_velocity(c.density_kg_m3, c.fluid_density_kg_m3, c.fluid_viscosity_pa_s,
+                                                          c.d_env_m, c.gravity_m_s2);
+    const double tau = s.liquid().translational_mass * ref.v / s.liquid().buoyant_weight;  // relaxation time
+    const int steps = static_cast<int>(30 * tau / s.dt()) + 10;
+    for (int k = 0; k < steps; ++k) s.step();
+    EXPECT_NEAR(-s.bodies()[0].v.z() / ref.v, 1.0, 1e-6) << fluid;
+  }
+}
+
+TEST(LiquidTest, DragStepIsExactAtAnyRelaxationTime) {
+  // Stokes drag is linear: from rest, v(t) = v_t (1 - exp(-t / tau)) exactly, whether the step
+  // is a tenth of tau or a thousand taus (St = 1e-3 and below). The error at the step's end is
+  // rounding only.
+  for (double ratio : {0.1, 10.0, 1000.0}) {
+    Case c = sphere_in("glycerol");
+    c.drag_law = "stokes";
+    const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.d_env_m, 3));
+    const double beta = 3 * kPi * c.fluid_viscosity_pa_s * c.d_env_m, tau = l.translational_mass / beta;
+    c.dt_s = ratio * tau;
+    System s(c, make_sphere(c.d_env_m));
+    s.initialise();
+    s.bodies()[0].x = Vector3d(0.05, 0.05, 9.0);
+    s.bodies()[0].v.setZero();
+    const double vt = l.buoyant_weight / beta;
+    for (int k = 1; k <= 5; ++k) {
+      s.step();
+      EXPECT_NEAR(-s.bodies()[0].v.z(), vt * -std::expm1(-k * c.dt_s / tau), 1e-12 * vt) << "dt/tau " << ratio;
+    }
+  }
+}
+
+TEST(LiquidTest, GrainRestsOnTheFloorUnderItsBuoyantWeight) {
+  Case c = sphere_in("glycerol");
+  c.domain_m = {0.05, 0.05, 0.05};
+  System s(c, make_sphere(c.d_env_m));
+  s.initialise();
+  s.bodies()[0].x = Vector3d(0.025, 0.025, 0.5 * c.d_env_m + 1e-4);
+  for (int k = 0; k < 200000; ++k) s.step();
+  const double kw = c.wall_stiffness_ratio * c.kn_n_m;
+  const double w_buoyant = (c.density_kg_m3 - c.fluid_density_kg_m3) * kPi / 6 * std::pow(c.d_env_m, 3) * c.gravity_m_s2;
+  EXPECT_NEAR(0.5 * c.d_env_m - s.bodies()[0].x.z(), w_buoyant / kw, 1e-3 * w_buoyant / kw);
+  // The dry weight would press it 1 / (1 - rho_f / rho_s) = 10.8 times deeper.
+  EXPECT_NEAR(s.mass() * c.gravity_m_s2 / s.buoyant_weight(), 1 / (1 - 1262.0 / 1391.0), 1e-9);
+}
+
+// Rebound of a sphere hitting the floor at normal speed v through a liquid whose viscosity gives
+// the impact Stokes number st; measured just after it leaves the floor.
+double rebound(double st, double e_dry) {
+  Case c = sphere_in("custom");
+  c.fluid = "custom";
+  c.fluid_density_kg_m3 = 1000;
+  const double v = 0.1, cm = 0.5;
+  c.fluid_viscosity_pa_s = (c.density_kg_m3 + cm * c.fluid_density_kg_m3) * c.d_env_m * v / (9 * st);
+  c.gravity_m_s2 = 0;  // the impact alone
+  c.kn_n_m = 2e4;      // contact time << relaxation time: the drag takes < 0.1 % during contact at St >= 10
+  c.restitution = e_dry;
+  c.domain_m = {0.05, 0.05, 0.05};
+  System s(c, make_sphere(c.d_env_m));
+  s.initialise();
+  auto& b = s.bodies()[0];
+  const double r = 0.5 * c.d_env_m;
+  b.x = Vector3d(0.025, 0.025, r + 1e-6);
+  b.v = Vector3d(0, 0, -v);
+  bool touched = false;
+  for (int k = 0; k < 100000; ++k) {
+    s.step();
+    if (b.x.z() < r) touched = true;
+    if (touched && b.x.z() >= r) return b.v.z() / v;
+  }
+  return 0;  // never left the floor
+}
+
+TEST(LubricationTest, WetReboundFollowsLegendresLaw) {
+  // e / e_dry = exp(-35 / St) (Legendre et al., Chem. Eng. Sci. 61, 3543 (2006)).
+  const double e_dry = 0.8;
+  for (double st : {1.0, 10.0, 100.0, 1000.0}) {
+    const double want = wet_restitution(e_dry, st);
+    EXPECT_NEAR(rebound(st, e_dry), want, 0.005 + 0.01 * want) << "St " << st;
+  }
+  EXPECT_NEAR(wet_restitution(e_dry, 35.0), e_dry / std::exp(1.0), 1e-15);
+  EXPECT_EQ(wet_restitution(e_dry, 0.0), 0.0);
+  EXPECT_NEAR(damping_ratio_for_restitution(std::exp(-kPi)), 1 / std::sqrt(2.0), 1e-15);
+}
+
+// Mean settling speed of a simple-cubic suspension at solid fraction phi that fills the box,
+// in its middle layers once the grains have relaxed and before the bed reaches them.
+double suspension_speed(double phi, bool hindered) {
+  const double d = 1e-3, a = d * std::cbrt(kPi / (6 * phi));
+  const int nx = 8, nz = 40;
+  Case c = test::free_space(nx * nx * nz);
+  c.d_env_m = d;
+  c.density_kg_m3 = 1391;
+  c.gravity_m_s2 = 9.81;
+  c.fluid = "glycerol";
+  c.hindered = hindered;
+  c.slab_height_d = a / d;  // one layer per slab: the slabs see the mean fraction exactly
+  c.domain_m = {nx * a, nx * a, (nz + 20) * a};
+  c.kn_n_m = 1;
+  resolve_liquid(c);
+  System s(c, make_sphere(d));
+  s.initialise();
+  int g = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < nx; ++j)
+      for (int i = 0; i < nx; ++i) {
+        s.bodies()[g].x = Vector3d((i + 0.5) * a, (j + 0.5) * a, (k + 10.5) * a);
+        s.bodies()[g].v.setZero();
+        s.bodies()[g++].L.setZero();
+      }
+  const double tau = s.liquid().translational_mass / (3 * kPi * c.fluid_viscosity_pa_s * d);
+  const int steps = static_cast<int>(20 * tau / s.dt()) + 1;
+  for (int k = 0; k < steps; ++k) s.step();
+  double v = 0;
+  int n = 0;
+  for (const auto& b : s.bodies())
+    if (b.x.z() > 20 * a && b.x.z() < 40 * a) {
+      v += -b.v.z();
+      ++n;
+    }
+  return v / n;
+}
+
+TEST(CollectiveSettlingTest, SuspensionSettlesAtTheRichardsonZakiSpeed) {
+  // Richardson & Zaki, Trans. Inst. Chem. Eng. 32, 35 (1954): v = v_t (1 - phi)^n, n = 4.65
+  // for Re < 0.2 (here 1e-4).
+  const double d = 1e-3, rho_s = 1391, rho_f = 1262, mu = 1.18;
+  const double vt = (rho_s - rho_f) * 9.81 * d * d / (18 * mu) / (1 + 3.0 / 16 * 0);  // Stokes (Oseen term < 1e-4)
+  for (double phi : {0.05, 0.1, 0.2, 0.3, 0.4}) {
+    const double rz = vt * std::pow(1 - phi, 4.65);
+    EXPECT_NEAR(suspension_speed(phi, true) / rz, 1.0, 0.10) << "phi " << phi;
+  }
+  // Without collective settling the suspension falls at the single-grain speed: the test fails.
+  EXPECT_GT(suspension_speed(0.3, false) / (vt * std::pow(0.7, 4.65)), 4.0);
+}
+
+TEST(DragTest, DiFeliceExponent) {
+  EXPECT_NEAR(di_felice_exponent(1e-6), 3.7, 1e-12);
+  EXPECT_NEAR(di_felice_exponent(std::pow(10.0, 1.5)), 3.05, 1e-12);  // minimum at log10 Re = 1.5
+  EXPECT_NEAR(di_felice_exponent(1e6), 3.7, 1e-3);
+}
+
+TEST(GroupsTest, ViscosityForAStokesNumberRoundTrips) {
+  for (double st : {1e-3, 1e-1, 10.0, 1e3}) {
+    const double mu = viscosity_for_stokes(st, 1484, 1262, 7.7e-3, 9.81);
+    const double v = grainpack::detail::settling_velocity(1484, 1262, mu, 7.7e-3, 9.81).v;
+    EXPECT_NEAR(grainpack::detail::stokes_number(1484, 7.7e-3, v, mu) / st, 1.0, 1e-9) << st;
+  }
+  EXPECT_THROW(viscosity_for_stokes(1e9, 1484, 1262, 7.7e-3, 9.81), std::invalid_argument);
+}
+
+TEST(GroupsTest, CaseByGroupsEqualsCaseInPhysicalUnits) {
+  // Glycerol spheres given by Table III, then by their groups: the same fluid comes back.
+  const Case phys = parse_case("shape = sphere\nd_env_m = 5.92e-3\ndensity_kg_m3 = 1391\nfluid = glycerol\n", "p.case");
+  const Groups gp = case_groups(phys);
+  char groups[160];
+  std::snprintf(groups, sizeof groups, "stokes_number = %.17g\ndensity_ratio = %.17g\n", gp.stokes, gp.density_ratio);
+  const Case grp =
+      parse_case(std::string("shape = sphere\nd_env_m = 5.92e-3\ndensity_kg_m3 = 1391\nfluid = groups\n") + groups, "g.case");
+  EXPECT_NEAR(grp.fluid_viscosity_pa_s / 1.180, 1.0, 1e-5);
+  EXPECT_NEAR(grp.fluid_density_kg_m3 / 1262, 1.0, 1e-5);
+}
+
+TEST(GroupsTest, LiquidKeysAreCheckedAgainstTheFluid) {
+  auto error_of = [](const std::string& text) {
+    try {
+      parse_case(text, "x.case");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("fluid = custom\nfluid_density_kg_m3 = 1000\n").find("fluid_viscosity_pa_s"), std::string::npos);
+  EXPECT_NE(error_of("fluid = glycerol\ndrag_time_s = 0.01\n").find("x.case:2: drag_time_s"), std::string::npos);
+  EXPECT_NE(error_of("hindered = false\n").find("applies only with a liquid"), std::string::npos);
+  EXPECT_NE(error_of("density_kg_m3 = 1000\nfluid = glycerol\n").find("denser than the grains"), std::string::npos);
+  EXPECT_NE(error_of("fluid = groups\nstokes_number = 1e12\ndensity_ratio = 0.9\n").find("stokes_number"), std::string::npos);
+  EXPECT_NE(error_of("release = terminal\n").find("needs a liquid"), std::string::npos);
+}
+
+}  // namespace
