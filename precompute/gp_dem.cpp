@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // gp_dem: run one DEM packing case (docs/dem_case_format.md).
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -23,8 +24,10 @@ const char* kHelp =
     "       gp_dem shape CASE_FILE                 print the grain template (spheres, chi, inertia)\n"
     "       gp_dem lammps-data CASE_FILE OUT       the initial state as a LAMMPS data file (atom_style sphere,\n"
     "                                              with a Molecules column for clumps: shared/peers/lammps decks)\n"
-    "       gp_dem measure CASE_FILE DUMP|CKPT     g in Omega of a LAMMPS dump (columns id mol|type ... x y z),\n"
+    "       gp_dem measure CASE_FILE DUMP|CKPT [--omega-d X0 X1 Y0 Y1 Z0 Z1]\n"
+    "                                              g in Omega of a LAMMPS dump (columns id mol|type ... x y z),\n"
     "                                              grain centres = molecule centroids; or of a run's checkpoint\n"
+    "                                              (PREFIX.final.ckpt: the final state), in another Omega if given\n"
     "A killed run resumes from PREFIX.ckpt when started again with the same case.\n";
 }
 
@@ -37,7 +40,18 @@ int main(int argc, char** argv) {
     const std::string cmd = argv[1];
     grainpack::dem::Case c = grainpack::dem::read_case(argv[2]);
     if (cmd == "lammps-data" || cmd == "measure") {
-      if (argc != 4) throw std::runtime_error(cmd + " needs CASE_FILE and a file name");
+      // measure: Omega may be given anew (the stored state is kept; only the region changes).
+      if (cmd == "measure" && argc == 11 && !std::strcmp(argv[4], "--omega-d")) {
+        for (int k = 0; k < 6; ++k) {
+          char* end = nullptr;
+          c.omega_m[k] = std::strtod(argv[5 + k], &end) * c.d_env_m;
+          if (end == argv[5 + k] || *end) throw std::runtime_error(std::string("--omega-d: not a number: ") + argv[5 + k]);
+        }
+        if (!(c.omega_m[0] < c.omega_m[1] && c.omega_m[2] < c.omega_m[3] && c.omega_m[4] < c.omega_m[5]))
+          throw std::runtime_error("--omega-d: need x0 < x1, y0 < y1, z0 < z1");
+      } else if (argc != 4) {
+        throw std::runtime_error(cmd + " needs CASE_FILE and a file name (measure: then optionally --omega-d x0 x1 y0 y1 z0 z1)");
+      }
       auto t = grainpack::dem::make_template(c);
       if (cmd == "lammps-data") {
         grainpack::dem::System sys(c, t);

@@ -319,6 +319,8 @@ RunResult run_case(const Case& c, bool quiet) {
   r.bed_height = zmax;
   r.awake_at_stop = sys.n_awake();
   if (c.vtk) write_vtk(sys, c.output_prefix);
+  // The final state, for measuring other regions later (gp_dem measure CASE PREFIX.final.ckpt).
+  sys.save(c.output_prefix + ".final.ckpt");
   write_result(c, r, result_path);
   std::filesystem::remove(ckpt);
   if (!quiet)

@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// DEM contact forces: normal spring-dashpot with impact damping, Coulomb friction, rolling resistance, semirigid walls, and the contact records.
+#include "system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "lubrication.hpp"
+
+namespace grainpack::dem {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+}  // namespace
+
+
+template <bool kAll>
+void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, std::int64_t& n_contacts) {
+  const Body& A = bodies_[a];
+  const double Rb = tmpl_.bounding_radius;
+  F = Vector3d(0, 0, -liquid_.buoyant_weight);
+  T = Vector3d::Zero();
+  const Vector3d wa = omega_[a];
+  const NeighbourList& nl = lists_[a];
+  const auto& pa = world_[a];
+  for (std::size_t k = 0; k < nl.b.size(); ++k) {
+    const std::size_t b = static_cast<std::size_t>(nl.b[k]);
+    const Body& B = bodies_[b];
+    const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
+    const auto& pb = world_[b];
+    // The sphere pairs of this grain pair that touch now. Two grains meeting on a face touch
+    // through many pairs at once: the pair's dashpots share one critical damping (each gets
+    // 1/sqrt(n) of its own), else the contact is n-fold overdamped and the explicit step
+    // oscillates (the stiffness grows only as n, the damping rate as n^(3/2)).
+    int touching[kMaxPairContacts];
+    int n_touch = 0;
+    auto overlaps = [&](int e) {
+      const auto [i, j] = nl.ij[e];
+      const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] - pa[i]).squaredNorm();
+      return d2 < rr * rr && d2 != 0;
+    };
+    for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
+      if (overlaps(e)) {
+        if (n_touch < kMaxPairContacts) touching[n_touch] = e;
+        ++n_touch;
+      }
+    if (n_touch == 0) continue;
+    const double share = 1.0 / std::sqrt(static_cast<double>(n_touch));
+    auto contact = [&](int e) {
+      const auto [i, j] = nl.ij[e];
+      const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
+      const Vector3d d = pb[j] - pa[i];
+      const double dist = d.norm(), delta = ri + rj - dist;
+      const Vector3d n = d / dist;
+      const Vector3d arm_a = (pa[i] - A.x) + n * (ri - 0.5 * delta);
+      const Vector3d cp = A.x + arm_a;
+      const Vector3d va = A.v + wa.cross(arm_a), vb = B.v + wb.cross(cp - B.x);
+      const double vn = (vb - va).dot(n);  // > 0: separating
+      // Dashpot for the mass this contact actually moves (translation and rotation of both
+      // grains): restitution holds at every contact, and the explicit step stays stable at tip
+      // contacts that see a small fraction of the grain mass.
+      const Vector3d ca = arm_a.cross(n), cb = (cp - B.x).cross(n);
+      const Matrix3d& Ia = inv_inertia_world_[a];
+      double inv_m = 1.0 / m_trans_ + ca.dot(Ia * ca);
+      if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(inv_inertia_world_[b] * cb);
+      // Contact memory: both grains of a pair read the same stored record; the lower index
+      // (or the awake one of the two) stores the update.
+      const bool a_lo = a < b;
+      std::uint64_t key = 0;
+      const Spring* stored = nullptr;
+      if (memory_) {
+        key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
+        stored = find_spring(key);
+      }
+      const double zeta = !lubrication_ ? damping_ratio_ : stored ? stored->zeta : impact_damping_ratio(-vn);
+      const double f_kv = kn_ * delta - share * zeta * 2.0 * std::sqrt(kn_ / inv_m) * vn;
+      const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
+      F -= f * n;
+      T -= arm_a.cross(f * n);
+      Vector3d xi = Vector3d::Zero();
+      if (case_.friction > 0) {
+        // Tangential spring-dashpot capped by Coulomb's mu f_n (Cundall & Strack, Geotechnique
+        // 29, 47 (1979)).
+        if (stored) xi = a_lo ? stored->xi : Vector3d(-stored->xi);
+        xi -= xi.dot(n) * n;  // keep it in the current tangent plane
+        const Vector3d vrel = vb - va, vt = vrel - vrel.dot(n) * n;
+        if (!kAll) xi += vt * dt_;
+        const double gt = 0.5 * share * zeta * 2.0 * std::sqrt(kn_ / inv_m);
+        Vector3d ft = kt_ * xi + gt * vt;  // on a: dragged along by b
+        const double cap = case_.friction * std::max(0.0, f), ftn = ft.norm();
+        if (ftn > cap) {  // sliding: the spring holds just the Coulomb force
+          ft *= ftn > 0 ? cap / ftn : 0.0;
+          xi = (ft - gt * vt) / kt_;
+        }
+        F += ft;
+        T += arm_a.cross(ft);
+      }
+      if (case_.rolling_friction > 0) T += rolling_torque(wa - wb, ri * rj / (ri + rj), std::max(0.0, f));
+      if (memory_ && !kAll && (a_lo || B.asleep)) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), zeta});
+      max_ovl = std::max(max_ovl, delta / std::min(ri, rj));
+      ++n_contacts;
+      // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
+      if (!kAll && B.asleep && (case_.friction > 0 ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
+        std::atomic_ref<std::uint8_t>(wake_flag_[b]).store(1, std::memory_order_relaxed);
+    };
+    if (n_touch <= kMaxPairContacts)
+      for (int q = 0; q < n_touch; ++q) contact(touching[q]);
+    else  // more touching pairs than the buffer holds: test them again
+      for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
+        if (overlaps(e)) contact(e);
+  }
+  // Semirigid walls x = 0, Lx, y = 0, Ly and the floor z = 0, on the contact spheres; a stiff
+  // penalty on the centre keeps it inside (the paper's walls let grains protrude, not escape).
+  const auto& L = case_.domain_m;
+  const bool near_wall = A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb || A.x.z() < Rb;
+  if (near_wall) {
+    const auto& ca = world_clusters_[a];
+    static const Vector3d normals[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
+                                        Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
+    // Each wall's touching spheres share one critical damping, as between grains (above).
+    int n_wall[5] = {0, 0, 0, 0, 0};
+    double share[5];
+    for (int pass = 0; pass < 2; ++pass) {
+      for (std::size_t kc = 0; kc < ca.size(); ++kc) {
+        const auto& cl = tmpl_.clusters[kc];
+        const Vector3d& cc = ca[kc];
+        if (cc.x() > cl.radius && cc.x() < L[0] - cl.radius && cc.y() > cl.radius && cc.y() < L[1] - cl.radius &&
+            cc.z() > cl.radius)
+          continue;
+        for (int k = cl.begin; k < cl.end; ++k) {
+          const double r = tmpl_.spheres[k].radius;
+          const Vector3d p = A.x + rot_[a] * tmpl_.spheres[k].pos;  // wall spheres need not be active
+          const double gaps[5] = {p.x(), L[0] - p.x(), p.y(), L[1] - p.y(), p.z()};
+          for (int w = 0; w < 5; ++w) {
+            const double delta = r - gaps[w];
+            if (delta <= 0) continue;
+            if (pass == 0) {
+              ++n_wall[w];
+              continue;
+            }
+            const Vector3d arm = p - normals[w] * (r - 0.5 * delta) - A.x;
+            const Vector3d vc = A.v + wa.cross(arm);
+            const double vn = vc.dot(normals[w]);  // > 0: leaving the wall
+            const Vector3d cw = arm.cross(normals[w]);
+            const double inv_m = 1.0 / m_trans_ + cw.dot(inv_inertia_world_[a] * cw);
+            std::uint64_t key = 0;
+            const Spring* stored = nullptr;
+            if (memory_) {
+              key = spring_key(a, kWallBase + w, k, 0);
+              stored = find_spring(key);
+            }
+            const double zeta = !lubrication_ ? damping_ratio_ : stored ? stored->zeta : impact_damping_ratio(-vn);
+            const double f_kv = kw_ * delta - share[w] * zeta * 2.0 * std::sqrt(kw_ / inv_m) * vn;
+            const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
+            F += f * normals[w];
+            T += arm.cross(f * normals[w]);
+            Vector3d xi = Vector3d::Zero();
+            if (case_.wall_friction > 0) {
+              // As between grains, the wall standing still: the grain's contact point slides.
+              const Vector3d& nw = normals[w];
+              if (stored) xi = stored->xi - stored->xi.dot(nw) * nw;
+              const Vector3d vt = -(vc - vn * nw);  // the wall relative to the grain
+              if (!kAll) xi += vt * dt_;
+              const double ktw = case_.tangential_stiffness_ratio * kw_;
+              const double gt = 0.5 * share[w] * zeta * 2.0 * std::sqrt(kw_ / inv_m);
+              Vector3d ft = ktw * xi + gt * vt;
+              const double cap = case_.wall_friction * std::max(0.0, f), ftn = ft.norm();
+              if (ftn > cap) {
+                ft *= ftn > 0 ? cap / ftn : 0.0;
+                xi = (ft - gt * vt) / ktw;
+              }
+              F += ft;
+              T += arm.cross(ft);
+            }
+            if (case_.rolling_friction > 0) T += rolling_torque(wa, r, std::max(0.0, f));
+            if (memory_ && !kAll) springs_out_[a].push_back({key, xi, zeta});
+            max_ovl = std::max(max_ovl, delta / r);
+          }
+        }
+      }
+      if (pass == 0) {
+        if (n_wall[0] + n_wall[1] + n_wall[2] + n_wall[3] + n_wall[4] == 0) break;
+        for (int w = 0; w < 5; ++w) share[w] = n_wall[w] > 0 ? 1.0 / std::sqrt(static_cast<double>(n_wall[w])) : 0.0;
+      }
+    }
+    const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * m_trans_);
+    const double cg[5] = {A.x.x(), L[0] - A.x.x(), A.x.y(), L[1] - A.x.y(), A.x.z()};
+    static const Vector3d cn[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
+                                   Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
+    for (int w = 0; w < 5; ++w)
+      if (cg[w] < 0) F += std::max(0.0, -kc * cg[w] - gc * A.v.dot(cn[w])) * cn[w];
+  }
+}
+
+template void System::forces_on<true>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&);
+template void System::forces_on<false>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&);
+
+
+const System::Spring* System::find_spring(std::uint64_t key) const {
+  const auto it = std::lower_bound(springs_.begin(), springs_.end(), key,
+                                   [](const Spring& s, std::uint64_t k) { return s.key < k; });
+  return it != springs_.end() && it->key == key ? &*it : nullptr;
+}
+
+
+double System::impact_damping_ratio(double vn_approach) const {
+  const double st = impact_stokes(liquid_.rho_s, liquid_.rho_f, liquid_.added_mass_coefficient, liquid_.d,
+                                  std::max(0.0, vn_approach), liquid_.mu);
+  return damping_ratio_for_restitution(wet_restitution(case_.restitution, st));
+}
+
+
+Vector3d System::rolling_torque(const Vector3d& w_rel, double r_eff, double f_n) const {
+  // Constant resisting torque mu_r r_eff f_n against the relative rolling (Ai et al., Powder
+  // Technol. 206, 269 (2011), model A), made viscous below the rate it would stop within ten
+  // steps, so that it never reverses the rotation it resists.
+  const double m_r = case_.rolling_friction * r_eff * f_n, w = w_rel.norm();
+  if (m_r <= 0 || w == 0) return Vector3d::Zero();
+  const double w_c = 10.0 * m_r * dt_ / inertia_.minCoeff();
+  return -m_r / std::max(w, w_c) * w_rel;
+}
+
+// The springs after a force pass: those written by it (touching pairs with an awake grain) and
+// those of pairs whose grains both sleep (no force pass saw them), sorted by key.
+void System::merge_springs() {
+  std::vector<Spring>& next = springs_next_;  // reused: no allocation per step
+  next.clear();
+  for (const auto& s : springs_) {
+    const std::uint64_t hi = (s.key >> 24) & 0xFFFFF;
+    if (bodies_[s.key >> 44].asleep && (hi >= kWallBase || bodies_[hi].asleep)) next.push_back(s);
+  }
+  for (auto& out : springs_out_) {
+    next.insert(next.end(), out.begin(), out.end());
+    out.clear();
+  }
+  std::sort(next.begin(), next.end(), [](const Spring& x, const Spring& y) { return x.key < y.key; });
+  springs_.swap(next);
+}
+
+}  // namespace grainpack::dem

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// DEM time step: forces, overlap guard, the dry or the liquid integrator, sleeping and waking.
+#include "system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+namespace grainpack::dem {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+}  // namespace
+
+
+void System::step() {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
+  // A fork/join costs microseconds, and far more when cores are shared: below a few thousand
+  // awake contact spheres the step runs on one thread.
+  par_ = static_cast<std::int64_t>(n_awake()) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
+#pragma omp parallel for schedule(static) if (par_)
+  for (std::ptrdiff_t g = 0; g < n; ++g)
+    if (!bodies_[g].asleep) {
+      if (move_every_sphere_) update_world(static_cast<std::size_t>(g));
+      else update_active(static_cast<std::size_t>(g));
+    }
+  refresh_lists(false);
+  double max_ovl = stats_.max_overlap_frac;
+  std::int64_t contacts = 0;
+#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : contacts) if (par_)
+  for (std::ptrdiff_t g = 0; g < n; ++g)
+    if (!bodies_[g].asleep) forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts);
+  stats_.max_overlap_frac = max_ovl;
+  stats_.contact_evals += contacts;
+  if (memory_) merge_springs();
+  if (max_ovl > case_.max_overlap_fraction)
+    throw std::runtime_error("overlap reached " + std::to_string(max_ovl) + " of a sphere radius (limit " +
+                             std::to_string(case_.max_overlap_fraction) +
+                             "): contacts too soft or time step too large; raise kn_n_m or lower dt_fraction");
+  const double decay = case_.drag_time_s > 0 ? std::exp(-dt_ / case_.drag_time_s) : 1.0;
+  const double weight = liquid_.buoyant_weight;
+  if (liquid_.on && case_.hindered) {
+    // The liquid's voidage and velocity from this step's grain positions and velocities.
+    slab_z_.resize(bodies_.size());
+    slab_vz_.resize(bodies_.size());
+    for (std::size_t g = 0; g < bodies_.size(); ++g) {
+      slab_z_[g] = bodies_[g].x.z();
+      slab_vz_[g] = bodies_[g].v.z();
+    }
+    slabs_.build(slab_z_, slab_vz_, tmpl_.volume, case_.domain_m[0] * case_.domain_m[1], case_.slab_height_d * case_.d_env_m);
+  }
+  const double Rb = tmpl_.bounding_radius;
+  int bad = -1;
+#pragma omp parallel for schedule(static) if (par_)
+  for (std::ptrdiff_t g = 0; g < n; ++g) {
+    Body& b = bodies_[g];
+    if (b.asleep) continue;
+    if (liquid_.on) {
+      liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
+    } else {
+      // Symplectic Euler, with the background drag applied as an exact exponential decay.
+      b.v = (b.v + force_[g] * (dt_ / mass_)) * decay;
+      b.x += b.v * dt_;
+      b.L = (b.L + torque_[g] * dt_) * decay;
+    }
+    const Vector3d w = omega(b);
+    const double angle = w.norm() * dt_;
+    if (angle > 0) {
+      const Quaterniond dq(Eigen::AngleAxisd(angle, w / w.norm()));
+      b.q = (dq * b.q).normalized();
+    }
+    if (!b.x.allFinite() || !b.v.allFinite() || !b.L.allFinite()) {
+#pragma omp critical
+      bad = static_cast<int>(g);
+    }
+    if (case_.sleep) {
+      const bool calm = b.v.norm() < case_.sleep_speed_m_s && w.norm() * Rb < case_.sleep_speed_m_s &&
+                        force_[g].norm() < case_.sleep_force_fraction * weight;
+      b.calm_steps = calm ? b.calm_steps + 1 : 0;
+      if (b.calm_steps >= case_.sleep_steps) {
+        b.asleep = 1;
+        b.v.setZero();
+        b.L.setZero();
+        update_world(static_cast<std::size_t>(g));  // a sleeper's cached spheres are where it rests
+      }
+    }
+  }
+  if (bad >= 0)
+    throw std::runtime_error("numerical blow-up: grain " + std::to_string(bad) + " has a non-finite state at step " +
+                             std::to_string(stats_.steps));
+  for (std::ptrdiff_t g = 0; g < n; ++g)
+    if (wake_flag_[g]) {
+      wake_flag_[g] = 0;
+      if (bodies_[g].asleep) {
+        bodies_[g].asleep = 0;
+        bodies_[g].calm_steps = 0;
+        ++stats_.wakeups;
+      }
+    }
+  ++stats_.steps;
+  stats_.time += dt_;
+}
+
+// One step of grain g in the liquid: the drag F_d = beta (u - v) relative to the local liquid
+// velocity, with beta frozen at the step's start, integrated exactly with the other forces
+// (exponential Euler): v' = v + (F + beta (u - v)) dt/m phi(beta dt/m), phi(a) = (1 - e^-a)/a.
+// Stable and exact in the overdamped limit however short the relaxation time m/beta is, and the
+// symplectic Euler of the dry model when beta -> 0. m includes the added mass.
+void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
+  Body& b = bodies_[g];
+  const double m = liquid_.translational_mass;
+  Vector3d u = Vector3d::Zero();
+  double eps = 1;
+  if (case_.hindered) {
+    eps = slabs_.voidage(b.x.z());
+    u.z() = slabs_.liquid_velocity(b.x.z());
+  }
+  const Vector3d slip = u - b.v;
+  const double beta = drag_.beta(slip.norm(), eps);
+  auto phi = [](double a) { return a > 1e-8 ? -std::expm1(-a) / a : 1.0 - 0.5 * a; };
+  b.v += (F + beta * slip) * (dt_ / m * phi(beta * dt_ / m));
+  b.x += b.v * dt_;
+  // Stokes torque -pi mu d^3 omega on the equivalent sphere, exact for the mean moment of inertia.
+  const double I = inertia_.mean(), beta_r = liquid_.rotational_drag;
+  b.L += (T - beta_r * omega_[g]) * (dt_ * phi(beta_r * dt_ / I));
+}
+
+}  // namespace grainpack::dem

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// DEM set-up: random sequential addition of positions, Shoemaker orientations, release speed.
+#include "system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "hydro.hpp"  // the library's settling speed and free fall, for the release
+#include "template_grid.hpp"
+
+namespace grainpack::dem {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+constexpr double kPi = std::numbers::pi;
+
+// Uniformly random rotation (Shoemaker, Graphics Gems III / ref. [37] of the paper).
+Quaterniond shoemaker(std::mt19937_64& rng) {
+  auto u = [&] { return (rng() >> 11) * (1.0 / 9007199254740992.0); };
+  const double u1 = u(), u2 = u(), u3 = u();
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return Quaterniond(b * std::cos(2 * kPi * u3), a * std::sin(2 * kPi * u2),
+                     a * std::cos(2 * kPi * u2), b * std::sin(2 * kPi * u3));
+}
+
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * ((rng() >> 11) * (1.0 / 9007199254740992.0));
+}
+
+}  // namespace
+
+
+void System::initialise() {
+  const std::size_t n = static_cast<std::size_t>(case_.n_grains);
+  bodies_.assign(n, Body{});
+  reset_derived();
+  std::mt19937_64 rng(case_.seed);
+  const double Rb = tmpl_.bounding_radius;
+  const auto& L = case_.domain_m;
+  const double top = case_.fill_height_m > 0 ? std::min(case_.fill_height_m, L[2]) : L[2];
+  if (L[0] < 2 * Rb || L[1] < 2 * Rb || top < 2 * Rb)
+    throw std::runtime_error("domain smaller than one grain (bounding diameter " + std::to_string(2 * Rb) + " m)");
+  // Placed grains in a coarse grid for the overlap test.
+  const int gx = std::max(1, int(L[0] / cell_)), gy = std::max(1, int(L[1] / cell_)), gz = std::max(1, int(top / cell_));
+  std::vector<std::vector<int>> grid(static_cast<std::size_t>(gx) * gy * gz);
+  auto gidx = [&](const Vector3d& p) {
+    const int ix = std::clamp(int(p.x() / cell_), 0, gx - 1), iy = std::clamp(int(p.y() / cell_), 0, gy - 1),
+              iz = std::clamp(int(p.z() / cell_), 0, gz - 1);
+    return std::array<int, 3>{ix, iy, iz};
+  };
+  std::vector<Vector3d> cand;
+  for (std::size_t g = 0; g < n; ++g) {
+    bool placed = false;
+    for (int attempt = 0; attempt < 200000 && !placed; ++attempt) {
+      Body b;
+      b.q = shoemaker(rng);
+      b.x = Vector3d(uniform(rng, Rb, L[0] - Rb), uniform(rng, Rb, L[1] - Rb), uniform(rng, Rb, top - Rb));
+      bodies_[g] = b;
+      sphere_positions(g, cand);
+      const auto c = gidx(b.x);
+      bool clash = false;
+      for (int z = std::max(0, c[2] - 1); z <= std::min(gz - 1, c[2] + 1) && !clash; ++z)
+        for (int y = std::max(0, c[1] - 1); y <= std::min(gy - 1, c[1] + 1) && !clash; ++y)
+          for (int x = std::max(0, c[0] - 1); x <= std::min(gx - 1, c[0] + 1) && !clash; ++x)
+            for (int o : grid[(static_cast<std::size_t>(z) * gy + y) * gx + x]) {
+              if ((bodies_[o].x - b.x).squaredNorm() >= 4 * Rb * Rb) continue;
+              const Matrix3d Rt = bodies_[o].q.toRotationMatrix().transpose();
+              for (std::size_t k = 0; k < cand.size() && !clash; ++k) {
+                const Vector3d pl = Rt * (cand[k] - bodies_[o].x);
+                const double rk = tmpl_.spheres[k].radius;
+                detail::for_near_spheres(tmpl_, pl, [&](int j) {
+                  const double rr = rk + tmpl_.spheres[j].radius;
+                  if ((pl - tmpl_.spheres[j].pos).squaredNorm() < rr * rr) clash = true;
+                });
+              }
+              if (clash) break;
+            }
+      if (clash) continue;
+      grid[(static_cast<std::size_t>(c[2]) * gy + c[1]) * gx + c[0]].push_back(static_cast<int>(g));
+      placed = true;
+    }
+    if (!placed)
+      throw std::runtime_error("random sequential addition placed only " + std::to_string(g) + " of " +
+                               std::to_string(n) + " grains: enlarge domain_m or fill_height_m");
+  }
+  // Release speed: at rest, at the single-grain settling speed (the grains enter the region from
+  // a column long enough to reach it), or after a free fall from release_drop_m (Eq. A2): the
+  // part of the column they cross unhindered is skipped, not simulated.
+  double v0 = 0;
+  if (case_.release == "free_fall") v0 = grainpack::detail::free_fall_velocity(case_.gravity_m_s2, case_.release_drop_m);
+  if (case_.release == "terminal") v0 = case_groups(case_).v_sed;
+  for (auto& b : bodies_) b.v = Vector3d(0, 0, -v0);
+  for (std::size_t g = 0; g < n; ++g) update_world(g);
+  stats_ = Stats{};
+}
+
+}  // namespace grainpack::dem

@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""Regenerates docs/validation/experiments.csv from the calibrated model's result files.
+
+usage: scripts/experiments_csv.py [RUNS_DIR] > docs/validation/experiments.csv
+
+RUNS_DIR (default runs/experiments) holds <shape>_<fluid>_s<seed>.result.json, made by
+`gp_dem run` on the cases of precompute/cases/experiments/ (docs/validation.md section 9).
+One row per shape (sphere, dendrite45) and fluid (glycerol, glycerol_water, water, air):
+st is Eq. 9 on the case's own grain and fluid (Eq. A2 in air), g_dem the mean over the seeds,
+g_dem_sd their standard deviation (n_runs >= 2) or, for a single run, its bootstrap standard
+error over the Voronoi cells in Omega; g_exp the paper's numbers (Sec. V B: the lowest and highest
+St of each shape; none in the text for the other two fluids). fitted = yes for the two rows the
+friction and the dry restitution were fitted on.
+"""
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+runs = sys.argv[1] if len(sys.argv) > 1 else "runs/experiments"
+# Olmedilla et al., Phys. Rev. E 97, 012910 (2018), Sec. V B.
+experiment = {("sphere", "glycerol"): (0.575, 0.008), ("sphere", "air"): (0.628, 0.011),
+              ("dendrite45", "glycerol"): (0.397, 0.012), ("dendrite45", "air"): (0.468, 0.018)}
+fitted = {("sphere", "glycerol"), ("sphere", "air")}
+print("shape,fluid,st,g_dem,g_dem_sd,n_runs,g_exp,g_exp_err,fitted")
+for shape in ("sphere", "dendrite45"):
+    for fluid in ("glycerol", "glycerol_water", "water", "air"):
+        g, se, st = [], [], None
+        for path in sorted(glob.glob(os.path.join(runs, f"{shape}_{fluid}_s*.result.json"))):
+            if not re.search(rf"{shape}_{fluid}_s\d+\.result\.json$", path):
+                continue
+            with open(path) as f:
+                r = json.load(f)
+            if r["status"] == "time_limit" and r["run"]["awake_at_stop"] > 0.05 * int(r["inputs"]["n_grains"]):
+                sys.exit(f"{path}: stopped at the time limit with {r['run']['awake_at_stop']} grains awake: not a packing")
+            g.append(r["g_omega"])
+            se.append(r["g_omega_bootstrap_se"])
+            st = r["groups"]["stokes_number"]
+        ge, gee = experiment.get((shape, fluid), ("", ""))
+        if not g:
+            print(f"{shape},{fluid},,,,0,{ge},{gee},{'yes' if (shape, fluid) in fitted else 'no'}")
+            continue
+        n = len(g)
+        mean = sum(g) / n
+        sd = math.sqrt(sum((x - mean) ** 2 for x in g) / (n - 1)) if n > 1 else se[0]
+        print(f"{shape},{fluid},{st:.4g},{mean:.4f},{sd:.4f},{n},{ge},{gee},{'yes' if (shape, fluid) in fitted else 'no'}")
