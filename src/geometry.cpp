@@ -156,6 +156,11 @@ double globular_xi_from_chi(double chi) {
   require(std::isfinite(chi) && chi > 0 && chi <= 1,
           "chi must be in (0, 1], got " + std::to_string(chi));
   const double chi_min = globular_shape(1.0).chi;
+  // The ends are roots too (chi = 1: the sphere, xi = 0; chi_min: xi = 1), and a chi printed to
+  // ten digits must still find them: within kEndTolerance of an end, that end is the answer.
+  constexpr double kEndTolerance = 1e-9;
+  if (chi >= 1.0 - kEndTolerance) return 0.0;
+  if (std::abs(chi - chi_min) <= kEndTolerance) return 1.0;
   if (chi < chi_min)
     throw NoSolutionError("no globular envelope has chi = " + std::to_string(chi) +
                           " (xi = 1 gives the smallest, " + std::to_string(chi_min) + ")");

@@ -225,3 +225,69 @@ TEST(GroupsTest, LiquidKeysAreCheckedAgainstTheFluid) {
 }
 
 }  // namespace
+
+namespace {
+
+// A sphere set sliding on the floor at v0 without spin, dry, wall friction mu.
+struct SlidingSphere {
+  Case c;
+  System s;
+  explicit SlidingSphere(double mu, double mu_r = 0) : c(scene(mu, mu_r)), s(c, make_sphere(c.d_env_m)) {
+    s.initialise();
+    auto& b = s.bodies()[0];
+    b.x = Vector3d(0.05, 0.5, 0.5 * c.d_env_m - 9.81 * s.mass() / (c.wall_stiffness_ratio * c.kn_n_m));  // at rest depth
+    b.v.setZero();
+    b.L.setZero();
+  }
+  static Case scene(double mu, double mu_r) {
+    Case c = test::free_space(1);
+    c.gravity_m_s2 = 9.81;
+    c.domain_m = {2.0, 1.0, 0.05};
+    c.wall_friction = mu;
+    c.rolling_friction = mu_r;
+    c.kn_n_m = 2e4;
+    return c;
+  }
+};
+
+TEST(WallFrictionTest, SlidingSphereRollsAtFiveSevenths) {
+  // A sphere launched sliding on a plane slips for t = 2 v0 / (7 mu g) and then rolls at 5/7 v0
+  // whatever mu (rigid-body mechanics; no rolling resistance).
+  const double v0 = 0.2;
+  for (double mu : {0.1, 0.4}) {
+    SlidingSphere t(mu);
+    auto& b = t.s.bodies()[0];
+    b.v = Vector3d(v0, 0, 0);
+    const double r = 0.5 * t.c.d_env_m, t_slip = 2 * v0 / (7 * mu * 9.81);
+    double t_rolling = -1;
+    for (int k = 0; k < 200000 && t.s.stats().time < 2 * t_slip; ++k) {
+      t.s.step();
+      const double w = (b.L.y() / (t.s.mass() * t.s.grain().inertia_per_mass.y()));  // omega_y
+      if (t_rolling < 0 && std::abs(b.v.x() - w * r) < 0.01 * v0) t_rolling = t.s.stats().time;
+    }
+    EXPECT_NEAR(b.v.x() / v0, 5.0 / 7.0, 0.01) << "mu " << mu;
+    EXPECT_NEAR(t_rolling / t_slip, 1.0, 0.05) << "mu " << mu;
+  }
+  // Without wall friction it slides on at v0.
+  SlidingSphere t(0);
+  t.s.bodies()[0].v = Vector3d(v0, 0, 0);
+  for (int k = 0; k < 20000; ++k) t.s.step();
+  EXPECT_NEAR(t.s.bodies()[0].v.x(), v0, 1e-9);
+}
+
+TEST(RollingResistanceTest, RollingSphereStopsWhereTheTorqueSays) {
+  // Rolling without slip against a resisting torque mu_r R m g: deceleration 5 mu_r g / 7, so a
+  // sphere rolling at v0 stops after v0^2 / (2 a).
+  const double v0 = 0.05, mu_r = 0.05;
+  SlidingSphere t(0.5, mu_r);
+  auto& b = t.s.bodies()[0];
+  const double r = 0.5 * t.c.d_env_m, I = t.s.mass() * t.s.grain().inertia_per_mass.y();
+  b.v = Vector3d(v0, 0, 0);
+  b.L = Vector3d(0, I * v0 / r, 0);  // rolling
+  const double x0 = b.x.x(), a = 5 * mu_r * 9.81 / 7;
+  for (int k = 0; k < 400000 && t.s.stats().time < 2 * v0 / a; ++k) t.s.step();
+  EXPECT_LT(std::abs(b.v.x()), 0.01 * v0);
+  EXPECT_NEAR((b.x.x() - x0) / (v0 * v0 / (2 * a)), 1.0, 0.03);
+}
+
+}  // namespace

@@ -192,6 +192,11 @@ TEST(GlobularShapeTest, InverseRoundTrips) {
   for (double xi = 0.05; xi <= 1.0; xi += 0.095)
     EXPECT_NEAR(globular_xi_from_chi(globular_shape(xi).chi), xi, 1e-9) << xi;
   EXPECT_THROW(globular_xi_from_chi(0.7), NoSolutionError);  // below chi(xi = 1) = 0.7527
+  // The ends of the interval are roots: chi = 1 is the sphere (xi = 0), and chi(xi = 1) as the
+  // CLI prints it (ten digits) is xi = 1 (both failed before: 1 and an error were returned).
+  EXPECT_EQ(globular_xi_from_chi(1.0), 0.0);
+  EXPECT_EQ(globular_xi_from_chi(0.7526759940), 1.0);
+  EXPECT_NEAR(globular_xi_from_chi(globular_shape(1e-6).chi), 1e-6, 1e-7);
   EXPECT_THROW(globular_shape(1.01), DomainError);
 }
 
