@@ -71,7 +71,10 @@ void write_vtk(const System& sys, const std::string& prefix) {
 void write_result(const Case& c, const RunResult& r, const std::string& path) {
   std::ostringstream o;
   o.precision(10);
-  o << "{\n  \"format\": \"grainpack-dem-result v1\",\n  \"status\": \"" << r.status << "\",\n";
+  // v2: the case hash, and the liquid's "liquid" and "groups" objects.
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(case_hash(c)));
+  o << "{\n  \"format\": \"grainpack-dem-result v2\",\n  \"case_hash\": \"" << hash << "\",\n  \"status\": \"" << r.status << "\",\n";
   o << "  \"g_omega\": " << r.omega.g << ",\n  \"g_omega_bootstrap_se\": " << r.omega.g_se << ",\n";
   o << "  \"n_cells_omega\": " << r.omega.n_cells << ",\n";
   o << "  \"omega_m\": [" << c.omega_m[0] << ", " << c.omega_m[1] << ", " << c.omega_m[2] << ", " << c.omega_m[3] << ", "
@@ -193,14 +196,35 @@ bool read_result_g(const std::string& path, double& g, double& g_se, double& chi
   const std::string t((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto s = t.find("\"status\": \"");
   status = s == std::string::npos ? "" : t.substr(s + 11, t.find('"', s + 11) - s - 11);
+  double cells = 0;
+  // A result whose region held no grain measured nothing (older files could say g = 0).
+  if (json_number(t, "n_cells_omega", cells) && cells < 1) return false;
   return json_number(t, "g_omega", g) && json_number(t, "g_omega_bootstrap_se", g_se) && json_number(t, "chi", chi);
 }
+
+namespace {
+// The case hash a result was written for ("" if it has none: written before v2).
+std::string result_case_hash(const std::string& path) {
+  std::ifstream in(path);
+  const std::string t((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto p = t.find("\"case_hash\": \"");
+  return p == std::string::npos ? "" : t.substr(p + 14, 16);
+}
+}  // namespace
 
 RunResult run_case(const Case& c, bool quiet) {
   const std::string result_path = c.output_prefix + ".result.json";
   const std::string ckpt = c.output_prefix + ".ckpt";
   RunResult r;
   if (std::filesystem::exists(result_path)) {
+    // A result is reused only for the case it was computed for.
+    char want[32];
+    std::snprintf(want, sizeof want, "%016llx", static_cast<unsigned long long>(case_hash(c)));
+    const std::string have = result_case_hash(result_path);
+    if (have != want)
+      throw std::runtime_error(result_path + ": result of " +
+                               (have.empty() ? std::string("an older gp_dem without a case hash") : "another case (hash " + have + ")") +
+                               ", not of this case (hash " + want + "): delete it to rerun");
     std::string st;
     if (!read_result_g(result_path, r.omega.g, r.omega.g_se, r.chi, st))
       throw std::runtime_error(result_path + ": unreadable result file (delete it to rerun)");
@@ -321,6 +345,13 @@ RunResult run_case(const Case& c, bool quiet) {
   if (c.vtk) write_vtk(sys, c.output_prefix);
   // The final state, for measuring other regions later (gp_dem measure CASE PREFIX.final.ckpt).
   sys.save(c.output_prefix + ".final.ckpt");
+  if (r.omega.n_cells == 0) {
+    std::filesystem::remove(ckpt);
+    throw std::runtime_error(c.output_prefix + ": Omega (z " + std::to_string(c.omega_m[4]) + " to " + std::to_string(c.omega_m[5]) +
+                             " m) holds no grain centre at the end of the run (highest centre z = " + std::to_string(zmax) +
+                             " m): nothing measured, no result written; move omega or add grains (final state in " +
+                             c.output_prefix + ".final.ckpt)");
+  }
   write_result(c, r, result_path);
   std::filesystem::remove(ckpt);
   if (!quiet)

@@ -371,6 +371,41 @@ TEST(StopScopeTest, OmegaScopeMeasuresLikeTheFullRun) {
   std::filesystem::remove_all(dir);
 }
 
+// Results carry their case's hash: a changed case is not answered with an old result, and an
+// empty Omega is an error, not g = 0 (both were returned before, with exit 0).
+TEST(ResultTest, ChangedCaseAndEmptyOmegaAreErrors) {
+  const auto dir = std::filesystem::temp_directory_path() / "grainpack_result_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  Case c;
+  c.shape = "sphere";
+  c.n_grains = 20;
+  c.domain_m = {0.035, 0.035, 0.2};
+  c.drag_time_s = 0.01;
+  c.omega_m = {0.007, 0.028, 0.007, 0.028, 0.0, 0.01};
+  c.vtk = false;
+  c.profile = false;
+  c.output_prefix = (dir / "r").string();
+  c.echo = {{"shape", "sphere"}, {"n_grains", "20"}};
+  const RunResult first = run_case(c, true);
+  EXPECT_GT(first.omega.n_cells, 0);
+  EXPECT_NEAR(run_case(c, true).omega.g, first.omega.g, 1e-9);  // the same case: read back (10 digits)
+  Case changed = c;
+  changed.echo = {{"shape", "sphere"}, {"n_grains", "20"}, {"seed", "2"}};
+  EXPECT_THROW(run_case(changed, true), std::runtime_error);
+  Case empty = c;
+  empty.output_prefix = (dir / "empty").string();
+  empty.omega_m = {0.007, 0.028, 0.007, 0.028, 0.1, 0.15};  // far above a 20-grain bed
+  try {
+    run_case(empty, true);
+    ADD_FAILURE() << "an empty Omega gave a result";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds no grain centre"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "empty.result.json"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
   auto msg = [](const std::string& text) {
     try {
