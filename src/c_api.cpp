@@ -99,14 +99,20 @@ gp_status check_batch(const gp_table& t, size_t n, const double* chi, const doub
   return any_out ? GP_WARN_CLAMPED : GP_OK;
 }
 
+// The enums span every int (grainpack.h), so any integer a caller passes is a valid value to
+// test here: the integer is checked before it is used as a scheme or policy.
 bool scheme_from(gp_scheme s, gd::Interpolator::Scheme& out) {
-  if (s == GP_SCHEME_BILINEAR) out = gd::Interpolator::Scheme::kBilinear;
-  else if (s == GP_SCHEME_MONOTONE) out = gd::Interpolator::Scheme::kMonotone;
+  const int v = static_cast<int>(s);
+  if (v == GP_SCHEME_BILINEAR) out = gd::Interpolator::Scheme::kBilinear;
+  else if (v == GP_SCHEME_MONOTONE) out = gd::Interpolator::Scheme::kMonotone;
   else return false;
   return true;
 }
 
-bool policy_ok(gp_range_policy p) { return p == GP_RANGE_ERROR || p == GP_RANGE_CLAMP; }
+bool policy_ok(gp_range_policy p) {
+  const int v = static_cast<int>(p);
+  return v == GP_RANGE_ERROR || v == GP_RANGE_CLAMP;
+}
 
 template <class F>
 gp_status guarded(F&& f) noexcept {

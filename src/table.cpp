@@ -19,6 +19,11 @@
 
 namespace grainpack::detail {
 namespace {
+// log10 of the smallest and largest normal doubles, rounded inwards.
+constexpr double kLog10StMin = -307.0, kLog10StMax = 308.0;
+}  // namespace
+
+namespace {
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& why) {
   throw FormatError(name + ":" + std::to_string(line) + ": " + why);
@@ -129,6 +134,8 @@ TableData parse_table(std::string_view text, const std::string& name) {
           fail(name, line_no, "log10_st_extent needs two numbers 'lo hi'");
         t.log10_st_lo = parse_number(a, name, line_no, "log10_st_extent");
         t.log10_st_hi = parse_number(b, name, line_no, "log10_st_extent");
+        if (!(t.log10_st_lo >= kLog10StMin && t.log10_st_hi <= kLog10StMax))
+          fail(name, line_no, "log10_st_extent outside [-307, 308] (St must be a normal double)");
         if (!(t.log10_st_lo <= t.log10_st_hi))
           fail(name, line_no, "log10_st_extent lo > hi");
         have_extent = true;
@@ -157,6 +164,9 @@ TableData parse_table(std::string_view text, const std::string& name) {
     r.line = line_no;
     r.chi = parse_number(f[0], name, line_no, "chi");
     r.lst = parse_number(f[1], name, line_no, "log10_st");
+    // St itself must be a normal double: a node at 10^-330 or 10^400 cannot be looked up.
+    if (!(r.lst >= kLog10StMin && r.lst <= kLog10StMax))
+      fail(name, line_no, "log10_st = " + number(r.lst) + " outside [-307, 308] (St must be a normal double)");
     r.g = parse_number(f[2], name, line_no, "g");
     r.g_std = parse_number(f[3], name, line_no, "g_std");
     const double runs = parse_number(f[4], name, line_no, "n_runs");

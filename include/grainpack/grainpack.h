@@ -30,14 +30,20 @@ typedef enum gp_status {
 /** What a lookup does with chi or St outside the table's axes (but inside the physical domain). */
 typedef enum gp_range_policy {
   GP_RANGE_ERROR = 0, /**< return GP_ERR_DOMAIN and leave outputs untouched */
-  GP_RANGE_CLAMP = 1  /**< evaluate at the nearest table edge and return GP_WARN_CLAMPED */
+  GP_RANGE_CLAMP = 1, /**< evaluate at the nearest table edge and return GP_WARN_CLAMPED */
+  /* Not policies: they make every int a value of the type, so that a wrong integer passed from C
+     or Fortran is checked and refused (GP_ERR_DOMAIN), not undefined behaviour in the library. */
+  GP_RANGE_INT_MIN_ = -2147483647 - 1,
+  GP_RANGE_INT_MAX_ = 2147483647
 } gp_range_policy;
 
 /** Interpolation scheme of a table handle. */
 typedef enum gp_scheme {
   GP_SCHEME_BILINEAR = 0, /**< C0, piecewise bilinear in (chi, log10 St) */
-  GP_SCHEME_MONOTONE = 1  /**< piecewise cubic Hermite, monotone limited (Fritsch-Butland) in each
+  GP_SCHEME_MONOTONE = 1, /**< piecewise cubic Hermite, monotone limited (Fritsch-Butland) in each
                                direction; never leaves the range of the four cell corners */
+  GP_SCHEME_INT_MIN_ = -2147483647 - 1, /* not schemes: see gp_range_policy */
+  GP_SCHEME_INT_MAX_ = 2147483647
 } gp_scheme;
 
 /** Opaque table handle. Immutable after open: one handle may serve any number of threads. */

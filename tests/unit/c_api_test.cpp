@@ -254,6 +254,10 @@ TEST(BuiltinTableTest, OpensWithoutFilesAndSaysWhatItIs) {
   gp_table_close(t);
   EXPECT_EQ(gp_table_open_builtin(static_cast<gp_scheme>(7), GP_RANGE_ERROR, &t), GP_ERR_DOMAIN);
   EXPECT_EQ(gp_table_open_builtin(GP_SCHEME_MONOTONE, static_cast<gp_range_policy>(9), &t), GP_ERR_DOMAIN);
+  // Negative integers from C (range policy -3, scheme -1): refused, and defined behaviour (the
+  // enums span every int; before, -3 lay outside the enum's values: UBSan "load of value").
+  EXPECT_EQ(gp_table_open_builtin(GP_SCHEME_MONOTONE, static_cast<gp_range_policy>(-3), &t), GP_ERR_DOMAIN);
+  EXPECT_EQ(gp_table_open_builtin(static_cast<gp_scheme>(-1), GP_RANGE_ERROR, &t), GP_ERR_DOMAIN);
   EXPECT_EQ(gp_table_open_builtin(GP_SCHEME_MONOTONE, GP_RANGE_ERROR, nullptr), GP_ERR_NULL_ARG);
 }
 
@@ -288,3 +292,24 @@ TEST(CppWrapperTest, ThrowsWithReaderMessage) {
 }
 
 }  // namespace
+
+// A subnormal St (4.9e-324) lies far below every table's St axis: out of range, never a
+// number from a wrong cell (issue: such a lookup once returned a wrong g with status 0).
+TEST(SubnormalStTest, IsOutOfRangeNotAWrongNumber) {
+  for (gp_range_policy p : {GP_RANGE_ERROR, GP_RANGE_CLAMP}) {
+    gp_table* t = nullptr;
+    ASSERT_EQ(gp_table_open_builtin(GP_SCHEME_MONOTONE, p, &t), GP_OK);
+    const double chi = 0.6, st = 4.9e-324, st_low = 1e-3;
+    double g = -1, g_low = -1;
+    const gp_status s = gp_packing_fraction(t, 1, &chi, &st, &g, nullptr, nullptr);
+    ASSERT_GE(gp_packing_fraction(t, 1, &chi, &st_low, &g_low, nullptr, nullptr), 0);
+    if (p == GP_RANGE_ERROR) {
+      EXPECT_EQ(s, GP_ERR_DOMAIN);
+      EXPECT_EQ(g, -1);  // untouched
+    } else {
+      EXPECT_EQ(s, GP_WARN_CLAMPED);
+      EXPECT_EQ(g, g_low);  // the table's lowest-St edge
+    }
+    gp_table_close(t);
+  }
+}

@@ -69,6 +69,10 @@ TEST(TableReaderTest, RejectsNonFiniteAndOutOfRangeValues) {
   expect_rejected(replace(kGood, "0.32,0.01,10", "0.32,0.01,2.5"), 6, "not a count");
   expect_rejected(replace(kGood, "0.32,0.01", "0.32x,0.01"), 6, "not a number");
   expect_rejected(replace(kGood, "0.5,0,", "0,0,"), 6, "outside (0, 1]");
+  // St axes outside the normal doubles (accepted before: a node at -330 then gave a wrong g at a
+  // subnormal St with status 0).
+  expect_rejected(replace(replace(kGood, "0.5,-1,", "0.5,-330,"), "1,-1,", "1,-330,"), 5, "outside [-307, 308]");
+  expect_rejected(replace(replace(kGood, "0.5,0,", "0.5,400,"), "1,0,", "1,400,"), 6, "outside [-307, 308]");
 }
 
 TEST(TableReaderTest, RejectsUnsortedAndDuplicateAxes) {
