@@ -4,6 +4,8 @@ project(grainpack VERSION 0.1.0 DESCRIPTION "Packing fraction of sedimented equi
         LANGUAGES C CXX)
 
 include(GNUInstallDirs)
+# Installed programs find the installed library from any prefix.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(CMakePackageConfigHelpers)
 include(CheckLanguage)
 
@@ -72,3 +74,7 @@ install(FILES ${PROJECT_BINARY_DIR}/grainpackConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grainpack)
 configure_file(cmake/grainpack.pc.in ${PROJECT_BINARY_DIR}/grainpack.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/grainpack.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(TARGET grainpack_fortran)  # pkg-config grainpack-fortran: the module's directory and library
+  configure_file(cmake/grainpack-fortran.pc.in ${PROJECT_BINARY_DIR}/grainpack-fortran.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/grainpack-fortran.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Consumers built against the installed tree (find_package and pkg-config).
-if(GRAINPACK_BUILD_FORTRAN)
+if(TARGET grainpack_fortran)
   set(with_fortran ON)
 else()
   set(with_fortran OFF)
@@ -9,6 +9,6 @@ add_test(NAME consumer.installed_tree
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work -DWITH_FORTRAN=${with_fortran}
-          -DC_COMPILER=${CMAKE_C_COMPILER} -DDEMO_DIR=${PROJECT_SOURCE_DIR}/demo_solver
+          -DC_COMPILER=${CMAKE_C_COMPILER} "-DFortran_COMPILER=${CMAKE_Fortran_COMPILER}" -DDEMO_DIR=${PROJECT_SOURCE_DIR}/demo_solver
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(consumer.installed_tree PROPERTIES LABELS consumer TIMEOUT 300)
