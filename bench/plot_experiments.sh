@@ -14,7 +14,7 @@ gnuplot <<GP
 set terminal pngcairo size 1000,650 font ",11" noenhanced
 set output "$out"
 set logscale x
-set format x "10^{%L}"
+set format x "1e%L"
 set xlabel "St (Eq. 9 on Table III; Eq. A2 in air)"
 set ylabel "packing fraction"
 set grid
