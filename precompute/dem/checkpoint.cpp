@@ -2,12 +2,9 @@
 // DEM checkpoints: the full state in a checksummed binary file, written atomically.
 #include "system.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstring>
 #include <fstream>
-#include <numbers>
-#include <random>
+#include <iterator>
 #include <stdexcept>
 
 #include "table.hpp"  // write_file_atomic

@@ -3,12 +3,8 @@
 #include "system.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <numbers>
-#include <random>
-#include <stdexcept>
 
 #include "lubrication.hpp"
 
@@ -16,7 +12,6 @@ namespace grainpack::dem {
 namespace {
 
 using Eigen::Matrix3d;
-using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 }  // namespace

@@ -2,18 +2,13 @@
 // DEM time step: forces, overlap guard, the dry or the liquid integrator, sleeping and waking.
 #include "system.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <numbers>
-#include <random>
 #include <stdexcept>
+#include <string>
 
 namespace grainpack::dem {
 namespace {
 
-using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 

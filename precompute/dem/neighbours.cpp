@@ -3,12 +3,6 @@
 #include "system.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstring>
-#include <fstream>
-#include <numbers>
-#include <random>
-#include <stdexcept>
 
 #include "template_grid.hpp"
 
@@ -16,7 +10,6 @@ namespace grainpack::dem {
 namespace {
 
 using Eigen::Matrix3d;
-using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 }  // namespace

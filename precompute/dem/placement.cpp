@@ -2,10 +2,8 @@
 // DEM set-up: random sequential addition of positions, Shoemaker orientations, release speed.
 #include "system.hpp"
 
-#include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <numbers>
 #include <random>
 #include <stdexcept>

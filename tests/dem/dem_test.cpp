@@ -343,20 +343,27 @@ TEST(StopScopeTest, RegionSettledOnlyWhenNothingFallsIn) {
   EXPECT_FALSE(region_settled(scene.s, z_stop));
 }
 
+// A narrow column of n spheres under background drag that comes to rest at once (no outputs but
+// the result), measured in the lowest zmax_m of its middle.
+Case quick_column(int n, double height_m, double zmax_m) {
+  Case c;
+  c.shape = "sphere";
+  c.n_grains = n;
+  c.domain_m = {0.035, 0.035, height_m};
+  c.drag_time_s = 0.01;
+  c.omega_m = {0.007, 0.028, 0.007, 0.028, 0.0, zmax_m};
+  c.vtk = false;
+  c.profile = false;
+  return c;
+}
+
 // A column that comes to rest at once: the omega scope stops no later than the full run, and
 // the two measure the same packing.
 TEST(StopScopeTest, OmegaScopeMeasuresLikeTheFullRun) {
   const auto dir = std::filesystem::temp_directory_path() / "grainpack_stop_scope";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  Case c;
-  c.shape = "sphere";
-  c.n_grains = 60;
-  c.domain_m = {0.035, 0.035, 0.4};
-  c.drag_time_s = 0.01;
-  c.omega_m = {0.007, 0.028, 0.007, 0.028, 0.0, 0.012};
-  c.vtk = false;
-  c.profile = false;
+  Case c = quick_column(60, 0.4, 0.012);
   Case all = c, omega = c;
   all.output_prefix = (dir / "all").string();
   omega.output_prefix = (dir / "omega").string();
@@ -377,14 +384,7 @@ TEST(ResultTest, ChangedCaseAndEmptyOmegaAreErrors) {
   const auto dir = std::filesystem::temp_directory_path() / "grainpack_result_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  Case c;
-  c.shape = "sphere";
-  c.n_grains = 20;
-  c.domain_m = {0.035, 0.035, 0.2};
-  c.drag_time_s = 0.01;
-  c.omega_m = {0.007, 0.028, 0.007, 0.028, 0.0, 0.01};
-  c.vtk = false;
-  c.profile = false;
+  Case c = quick_column(20, 0.2, 0.01);
   c.output_prefix = (dir / "r").string();
   c.echo = {{"shape", "sphere"}, {"n_grains", "20"}};
   const RunResult first = run_case(c, true);
