@@ -43,8 +43,11 @@ void System::initialise() {
   const double Rb = tmpl_.bounding_radius;
   const auto& L = case_.domain_m;
   const double top = case_.fill_height_m > 0 ? std::min(case_.fill_height_m, L[2]) : L[2];
-  if (L[0] < 2 * Rb || L[1] < 2 * Rb || top < 2 * Rb)
-    throw std::runtime_error("domain smaller than one grain (bounding diameter " + std::to_string(2 * Rb) + " m)");
+  if (L[0] < 2 * Rb || L[1] < 2 * Rb || L[2] < 2 * Rb)
+    throw std::runtime_error("domain_m smaller than one grain (bounding diameter " + std::to_string(2 * Rb) + " m)");
+  if (top < 2 * Rb)
+    throw std::runtime_error("fill_height_m = " + std::to_string(top) + " m is below one grain's bounding diameter (" +
+                             std::to_string(2 * Rb) + " m): no grain fits the fill region");
   // Placed grains in a coarse grid for the overlap test.
   const int gx = std::max(1, int(L[0] / cell_)), gy = std::max(1, int(L[1] / cell_)), gz = std::max(1, int(top / cell_));
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(gx) * gy * gz);

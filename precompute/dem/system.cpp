@@ -44,6 +44,12 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   const double tc = std::min({contact_time(0.5 * m_contact, kn_), contact_time(m_contact, kw_),
                               contact_time(m_trans_, 10.0 * kn_)});
   dt_ = case_.dt_s > 0 ? case_.dt_s : case_.dt_fraction * tc;
+  // The same bound as dt_fraction's: beyond half the shortest contact time the explicit step is
+  // unstable, and a step longer than a contact makes grains pass through each other unseen.
+  if (case_.dt_s > 0.5 * tc)
+    throw std::runtime_error("dt_s = " + std::to_string(case_.dt_s) + " s exceeds half the shortest contact time (" +
+                             std::to_string(tc) + " s): lower dt_s (at most " + std::to_string(0.5 * tc) +
+                             " s) or use dt_fraction");
   kt_ = case_.tangential_stiffness_ratio * kn_;
   if (liquid_.on) {
     drag_ = DragModel{drag_law_from(case_.drag_law), case_.hindered, liquid_.rho_f, liquid_.mu, liquid_.d};

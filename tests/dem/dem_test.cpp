@@ -406,6 +406,28 @@ TEST(ResultTest, ChangedCaseAndEmptyOmegaAreErrors) {
   std::filesystem::remove_all(dir);
 }
 
+// Set-up errors name the input at fault (before: dt_s = 1 ran 20 steps and reported g = 0;
+// fill_height_m = 0.001 blamed the domain).
+TEST(SetupTest, StepAndFillErrorsNameTheirKey) {
+  auto error_of = [](const Case& c) {
+    try {
+      System s(c, make_sphere(c.d_env_m));
+      s.initialise();
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Case c = quick_column(20, 0.2, 0.01);
+  c.dt_s = 1;
+  EXPECT_NE(error_of(c).find("dt_s = 1"), std::string::npos) << error_of(c);
+  c.dt_s = 0;
+  c.fill_height_m = 0.001;
+  EXPECT_NE(error_of(c).find("fill_height_m"), std::string::npos) << error_of(c);
+  c.fill_height_m = 0;
+  EXPECT_EQ(error_of(c), "");
+}
+
 TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
   auto msg = [](const std::string& text) {
     try {

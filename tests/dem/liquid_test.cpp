@@ -64,6 +64,7 @@ TEST(LiquidTest, DragStepIsExactAtAnyRelaxationTime) {
     const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.d_env_m, 3));
     const double beta = 3 * kPi * c.fluid_viscosity_pa_s * c.d_env_m, tau = l.translational_mass / beta;
     c.dt_s = ratio * tau;
+    c.kn_n_m = 1e-12;  // no contacts here: a soft spring keeps dt_s below half the contact time
     System s(c, make_sphere(c.d_env_m));
     s.initialise();
     s.bodies()[0].x = Vector3d(0.05, 0.05, 9.0);
