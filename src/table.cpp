@@ -19,11 +19,9 @@
 
 namespace grainpack::detail {
 namespace {
+
 // log10 of the smallest and largest normal doubles, rounded inwards.
 constexpr double kLog10StMin = -307.0, kLog10StMax = 308.0;
-}  // namespace
-
-namespace {
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& why) {
   throw FormatError(name + ":" + std::to_string(line) + ": " + why);

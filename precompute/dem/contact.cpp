@@ -11,6 +11,22 @@
 namespace grainpack::dem {
 namespace {
 
+// Tangential spring-dashpot capped by Coulomb's mu f_n (Cundall & Strack, Geotechnique 29, 47
+// (1979)). xi: the stored displacement, already in the tangent plane; vt: the partner's
+// tangential velocity relative to this grain. Returns the force on this grain and leaves in xi
+// the displacement to store (advanced by vt dt unless only evaluating).
+Eigen::Vector3d coulomb_spring(Eigen::Vector3d& xi, const Eigen::Vector3d& vt, double kt, double gt, double mu,
+                               double f_n, double dt, bool advance) {
+  if (advance) xi += vt * dt;
+  Eigen::Vector3d ft = kt * xi + gt * vt;
+  const double cap = mu * std::max(0.0, f_n), ftn = ft.norm();
+  if (ftn > cap) {  // sliding: the spring holds just the Coulomb force
+    ft *= ftn > 0 ? cap / ftn : 0.0;
+    xi = (ft - gt * vt) / kt;
+  }
+  return ft;
+}
+
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
@@ -75,26 +91,19 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
         key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
         stored = find_spring(key);
       }
-      const double zeta = !lubrication_ ? damping_ratio_ : stored ? stored->zeta : impact_damping_ratio(-vn);
-      const double f_kv = kn_ * delta - share * zeta * 2.0 * std::sqrt(kn_ / inv_m) * vn;
+      const double zeta = contact_damping_ratio(stored, vn);
+      const double gn = share * zeta * 2.0 * std::sqrt(kn_ / inv_m);  // dashpot, N s/m
+      const double f_kv = kn_ * delta - gn * vn;
       const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
       F -= f * n;
       T -= arm_a.cross(f * n);
       Vector3d xi = Vector3d::Zero();
       if (case_.friction > 0) {
-        // Tangential spring-dashpot capped by Coulomb's mu f_n (Cundall & Strack, Geotechnique
-        // 29, 47 (1979)).
         if (stored) xi = a_lo ? stored->xi : Vector3d(-stored->xi);
         xi -= xi.dot(n) * n;  // keep it in the current tangent plane
         const Vector3d vrel = vb - va, vt = vrel - vrel.dot(n) * n;
-        if (!kAll) xi += vt * dt_;
-        const double gt = 0.5 * share * zeta * 2.0 * std::sqrt(kn_ / inv_m);
-        Vector3d ft = kt_ * xi + gt * vt;  // on a: dragged along by b
-        const double cap = case_.friction * std::max(0.0, f), ftn = ft.norm();
-        if (ftn > cap) {  // sliding: the spring holds just the Coulomb force
-          ft *= ftn > 0 ? cap / ftn : 0.0;
-          xi = (ft - gt * vt) / kt_;
-        }
+        // On a: dragged along by b.
+        const Vector3d ft = coulomb_spring(xi, vt, kt_, 0.5 * gn, case_.friction, f, dt_, !kAll);
         F += ft;
         T += arm_a.cross(ft);
       }
@@ -152,8 +161,9 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
               key = spring_key(a, kWallBase + w, k, 0);
               stored = find_spring(key);
             }
-            const double zeta = !lubrication_ ? damping_ratio_ : stored ? stored->zeta : impact_damping_ratio(-vn);
-            const double f_kv = kw_ * delta - share[w] * zeta * 2.0 * std::sqrt(kw_ / inv_m) * vn;
+            const double zeta = contact_damping_ratio(stored, vn);
+            const double gn = share[w] * zeta * 2.0 * std::sqrt(kw_ / inv_m);  // dashpot, N s/m
+            const double f_kv = kw_ * delta - gn * vn;
             const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
             F += f * normals[w];
             T += arm.cross(f * normals[w]);
@@ -163,15 +173,8 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
               const Vector3d& nw = normals[w];
               if (stored) xi = stored->xi - stored->xi.dot(nw) * nw;
               const Vector3d vt = -(vc - vn * nw);  // the wall relative to the grain
-              if (!kAll) xi += vt * dt_;
               const double ktw = case_.tangential_stiffness_ratio * kw_;
-              const double gt = 0.5 * share[w] * zeta * 2.0 * std::sqrt(kw_ / inv_m);
-              Vector3d ft = ktw * xi + gt * vt;
-              const double cap = case_.wall_friction * std::max(0.0, f), ftn = ft.norm();
-              if (ftn > cap) {
-                ft *= ftn > 0 ? cap / ftn : 0.0;
-                xi = (ft - gt * vt) / ktw;
-              }
+              const Vector3d ft = coulomb_spring(xi, vt, ktw, 0.5 * gn, case_.wall_friction, f, dt_, !kAll);
               F += ft;
               T += arm.cross(ft);
             }
@@ -205,6 +208,11 @@ const System::Spring* System::find_spring(std::uint64_t key) const {
   return it != springs_.end() && it->key == key ? &*it : nullptr;
 }
 
+
+double System::contact_damping_ratio(const Spring* stored, double vn) const {
+  if (!lubrication_) return damping_ratio_;
+  return stored ? stored->zeta : impact_damping_ratio(-vn);  // set once, at the impact
+}
 
 double System::impact_damping_ratio(double vn_approach) const {
   const double st = impact_stokes(liquid_.rho_s, liquid_.rho_f, liquid_.added_mass_coefficient, liquid_.d,

@@ -30,8 +30,10 @@ double DragModel::beta(double slip_speed, double eps) const {
   double f = 1;  // C_D Re / 24
   // Below 1e-12 the Oseen term 3 Re / 16 is under one ulp of 1; above the correlation's range
   // the drag is held at its last value (C_D ~ 0.52 there, nearly constant).
-  if (law == DragLaw::appendix_a && re > 1e-12)
-    f = grainpack::detail::drag_coefficient(std::min(re, grainpack::detail::kReMax)) * std::min(re, grainpack::detail::kReMax) / 24.0;
+  if (law == DragLaw::appendix_a && re > 1e-12) {
+    const double re_c = std::min(re, grainpack::detail::kReMax);
+    f = grainpack::detail::drag_coefficient(re_c) * re_c / 24.0;
+  }
   const double corr = voidage ? std::pow(e, -di_felice_exponent(re)) : 1.0;
   return 3.0 * std::numbers::pi * mu * d * f * corr;
 }

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "case_file.hpp"
-#include "errors.hpp"
+#include "drag.hpp"
 #include "hydro.hpp"  // the library's settling speed (Eq. A1) and free fall (Eq. A2)
 
 namespace grainpack::dem {
@@ -22,9 +22,9 @@ FluidProperties fluid_preset(const std::string& name) {
 
 namespace {
 
-// Single-grain settling speed by the case's drag law (Appendix A or Stokes).
-double settling_speed(const std::string& law, double rho_s, double rho_f, double mu, double d, double g) {
-  if (law == "stokes") return (rho_s - rho_f) * g * d * d / (18.0 * mu);
+// Single-grain settling speed by the case's drag law (Stokes, else Appendix A).
+double settling_speed(DragLaw law, double rho_s, double rho_f, double mu, double d, double g) {
+  if (law == DragLaw::stokes) return (rho_s - rho_f) * g * d * d / (18.0 * mu);
   return grainpack::detail::settling_velocity(rho_s, rho_f, mu, d, g).v;
 }
 
@@ -38,7 +38,7 @@ double viscosity_for_stokes(double st, double rho_s, double rho_f, double d, dou
     ok = true;
     try {
       const double mu = std::exp(log_mu);
-      return std::log(grainpack::detail::stokes_number(rho_s, d, settling_speed("appendix_a", rho_s, rho_f, mu, d, g), mu));
+      return std::log(grainpack::detail::stokes_number(rho_s, d, settling_speed(DragLaw::appendix_a, rho_s, rho_f, mu, d, g), mu));
     } catch (const std::exception&) {
       ok = false;
       return 0.0;
@@ -103,7 +103,7 @@ Groups case_groups(const Case& c) {
   gr.density_ratio = rf / rs;
   gr.free_fall = c.release == "free_fall";
   gr.v_sed = gr.free_fall ? grainpack::detail::free_fall_velocity(c.gravity_m_s2, c.release_drop_m)
-                          : settling_speed(c.drag_law, rs, rf, mu, d, c.gravity_m_s2);
+                          : settling_speed(drag_law_from(c.drag_law), rs, rf, mu, d, c.gravity_m_s2);
   gr.re = rf * d * gr.v_sed / mu;
   gr.stokes = grainpack::detail::stokes_number(rs, d, gr.v_sed, mu);
   return gr;

@@ -68,13 +68,18 @@ void write_vtk(const System& sys, const std::string& prefix) {
   detail::write_file_atomic(prefix + ".spheres.vtk", s.str());
 }
 
+// The case hash as the result file writes it: 16 hex digits.
+std::string case_hash_text(const Case& c) {
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(case_hash(c)));
+  return hash;
+}
+
 void write_result(const Case& c, const RunResult& r, const std::string& path) {
   std::ostringstream o;
   o.precision(10);
   // v2: the case hash, and the liquid's "liquid" and "groups" objects.
-  char hash[32];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(case_hash(c)));
-  o << "{\n  \"format\": \"grainpack-dem-result v2\",\n  \"case_hash\": \"" << hash << "\",\n  \"status\": \"" << r.status << "\",\n";
+  o << "{\n  \"format\": \"grainpack-dem-result v2\",\n  \"case_hash\": \"" << case_hash_text(c) << "\",\n  \"status\": \"" << r.status << "\",\n";
   o << "  \"g_omega\": " << r.omega.g << ",\n  \"g_omega_bootstrap_se\": " << r.omega.g_se << ",\n";
   o << "  \"n_cells_omega\": " << r.omega.n_cells << ",\n";
   o << "  \"omega_m\": [" << c.omega_m[0] << ", " << c.omega_m[1] << ", " << c.omega_m[2] << ", " << c.omega_m[3] << ", "
@@ -218,9 +223,7 @@ RunResult run_case(const Case& c, bool quiet) {
   RunResult r;
   if (std::filesystem::exists(result_path)) {
     // A result is reused only for the case it was computed for.
-    char want[32];
-    std::snprintf(want, sizeof want, "%016llx", static_cast<unsigned long long>(case_hash(c)));
-    const std::string have = result_case_hash(result_path);
+    const std::string want = case_hash_text(c), have = result_case_hash(result_path);
     if (have != want)
       throw std::runtime_error(result_path + ": result of " +
                                (have.empty() ? std::string("an older gp_dem without a case hash") : "another case (hash " + have + ")") +
@@ -244,6 +247,7 @@ RunResult run_case(const Case& c, bool quiet) {
   const double weight = sys.buoyant_weight();
   Trace trace(c, sys, r.resumed);
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
+  const double v_sed = has_liquid(c) ? case_groups(c).v_sed : 0;  // for the time-left bound
   const int n = c.n_grains;
   // The grains whose rest ends the run: all, or (stop_scope = omega) those below z_stop.
   const bool omega_scope = c.stop_scope == "omega";
@@ -300,7 +304,6 @@ RunResult run_case(const Case& c, bool quiet) {
         for (const auto& b : sys.bodies()) z_top = std::max(z_top, b.x.z());
         const double bed = n * sys.grain().volume / (c.domain_m[0] * c.domain_m[1] * 0.6), h = z_top - bed;
         if (h > 0) {
-          const double v_sed = has_liquid(c) ? case_groups(c).v_sed : 0;
           const double fall = v_sed > 0 ? h / v_sed
                               : c.drag_time_s > 0 ? h / (c.gravity_m_s2 * c.drag_time_s) : std::sqrt(2 * h / c.gravity_m_s2);
           eta = fall * el / sys.stats().time;

@@ -160,6 +160,9 @@ class System {
   std::vector<std::vector<Spring>> springs_out_;  // per grain: the springs it wrote this step
   double kt_ = 0;                                 // tangential spring stiffness, N/m
   const Spring* find_spring(std::uint64_t key) const;
+  // The damping ratio of a touching pair: its stored impact value, or this step's impact (vn:
+  // normal speed, > 0 separating) when it first touches; the case's own without lubrication.
+  double contact_damping_ratio(const Spring* stored, double vn) const;
   void merge_springs();
 };
 
