@@ -9,11 +9,11 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   include(GNUInstallDirs)
   find_package(grainpack 0.1 REQUIRED)
-  find_package(SUNDIALS 6.4 REQUIRED COMPONENTS arkode cvode nvecserial)
+  find_package(SUNDIALS 6.4 REQUIRED COMPONENTS arkode nvecserial)
 endif()
 add_library(mushy1d_lib STATIC mushy1d.cpp kynch.cpp)
 target_include_directories(mushy1d_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mushy1d_lib PUBLIC grainpack::grainpack SUNDIALS::arkode_shared SUNDIALS::cvode_shared
+target_link_libraries(mushy1d_lib PUBLIC grainpack::grainpack SUNDIALS::arkode_shared
                       SUNDIALS::nvecserial_shared)
 target_compile_options(mushy1d_lib PRIVATE -Wall -Wextra)
 add_executable(mushy1d main.cpp)

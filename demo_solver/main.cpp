@@ -26,7 +26,9 @@ const char* kHelp =
     "       mushy1d ingot CASE        the case with the table-driven packing fraction and with the\n"
     "                                 constants 0.20, 0.45, 0.637; comparison CSV and plots\n"
     "       mushy1d verify CASE [--cells 50,100,...]   batch settling against the exact Kynch\n"
-    "                                 solution: L1 error, observed order, wall time\n"
+    "                                 solution (any hindered exponent m >= 1): L1 error,\n"
+    "                                 observed order, wall time\n"
+    "options: --out DIR (output_dir), --cells LIST (verify: cell counts, integers 4..10000000)\n"
     "Case files: docs/demo_solver.md.\n";
 
 struct Table {
@@ -41,16 +43,24 @@ struct Table {
   ~Table() { gp_table_close(t); }
 };
 
+// Output times differ by at least 1 us (the parser checks): six decimals keep every name apart,
+// and the zero padding keeps them in time order.
+std::string profile_name(const Config& c, const std::string& tag, double t) {
+  char name[64];
+  std::snprintf(name, sizeof name, "profile_t%014.6f.csv", t);
+  return c.output_dir + "/" + tag + name;
+}
+
 void write_profiles(const Config& c, const Summary& s, const std::string& tag) {
   fs::create_directories(c.output_dir);
   const double dz = c.height_m / c.cells;
   for (const auto& sn : s.snapshots) {
-    char name[256];
-    std::snprintf(name, sizeof name, "%s/%sprofile_t%07.1f.csv", c.output_dir.c_str(), tag.c_str(), sn.t);
-    std::ofstream o(name);
-    o << "z_m,g,n_per_m3,d_m,g_pack,st\n";
+    std::ofstream o(profile_name(c, tag, sn.t));
+    o.precision(10);
+    o << "z_m,g,n_per_m3,d_m,g_pack,st,packed\n";
     for (int i = 0; i < c.cells; ++i)
-      o << (i + 0.5) * dz << ',' << sn.g[i] << ',' << sn.n[i] << ',' << sn.d[i] << ',' << sn.g_pack[i] << ',' << sn.st[i] << '\n';
+      o << (i + 0.5) * dz << ',' << sn.g[i] << ',' << sn.n[i] << ',' << sn.d[i] << ',' << sn.g_pack[i] << ',' << sn.st[i] << ','
+        << int(sn.packed[i]) << '\n';
   }
   std::ofstream b(c.output_dir + "/" + tag + "bed.csv");
   b << "t_s,bed_height_m,suspension_top_m\n";
@@ -58,9 +68,9 @@ void write_profiles(const Config& c, const Summary& s, const std::string& tag) {
 }
 
 void print_summary(const char* label, const Summary& s) {
-  std::printf("%-14s bed=%.4f m  time_to_pack=%s  steps=%ld rhs=%ld lookups=%ld  mass_err=%.2e  min_g=%.1e  max_g/g_pack=%.6f  wall=%.3f s\n",
+  std::printf("%-14s bed=%.4f m  time_to_pack=%s  steps=%ld rhs=%ld lookups=%ld cell_visits=%ld  mass_err=%.2e  min_g=%.1e  max_g/g_pack=%.6f  wall=%.3f s\n",
               label, s.final_bed_height_m, s.time_to_pack_s < 0 ? "not packed" : (std::to_string(s.time_to_pack_s) + " s").c_str(),
-              s.steps, s.rhs_evals, s.lookups, s.mass_error_rel, s.min_g, s.max_g_over_pack, s.wall_s);
+              s.steps, s.rhs_evals, s.lookups, s.cell_visits, s.mass_error_rel, s.min_g, s.max_g_over_pack, s.wall_s);
 }
 
 void gnuplot(const std::string& script) {
@@ -78,22 +88,33 @@ void plot_run(const Config& c, const Summary& s, const std::string& tag, const s
   std::ostringstream g;
   g << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key outside\nset grid\n";
   g << "set output '" << c.output_dir << "/" << tag << "profiles.png'\nset xlabel 'envelope fraction g'\nset ylabel 'height z (m)'\n";
-  g << "set title '" << title << ": envelope fraction profiles'\nplot ";
-  for (std::size_t k = 0; k < s.snapshots.size(); ++k) {
-    char name[256];
-    std::snprintf(name, sizeof name, "%s/%sprofile_t%07.1f.csv", c.output_dir.c_str(), tag.c_str(), s.snapshots[k].t);
-    g << (k ? ", " : "") << "'" << name << "' skip 1 using 2:1 with lines lw 2 title 't = " << s.snapshots[k].t << " s'";
-  }
+  // Early profiles hold fractions of 1e-4 and less: a log axis shows them beside the bed.
+  g << "set title '" << title << ": envelope fraction profiles'\nset logscale x\nset format x '%g'\nset xrange [1e-6:1]\nplot ";
+  for (std::size_t k = 0; k < s.snapshots.size(); ++k)
+    g << (k ? ", " : "") << "'" << profile_name(c, tag, s.snapshots[k].t) << "' skip 1 using ($2 > 0 ? $2 : 1e-30):1 with lines lw 2 title 't = "
+      << s.snapshots[k].t << " s'";
+  g << "\nunset logscale x\nset format x\nset xrange [*:*]";
   g << "\nset output '" << c.output_dir << "/" << tag << "bed.png'\nset xlabel 'time t (s)'\nset ylabel 'height (m)'\n";
   g << "set title '" << title << ": bed surface and suspension top'\nplot '" << c.output_dir << "/" << tag
     << "bed.csv' skip 1 using 1:2 with lines lw 2 title 'bed surface', '' skip 1 using 1:3 with lines lw 2 title 'suspension top'\n";
   gnuplot(g.str());
 }
 
+// Runs one column; on a failure writes what was computed up to it, then reports the failure.
+Summary run_keeping_output(const Config& c, Column& col, const std::string& tag) {
+  try {
+    return col.run();
+  } catch (const std::exception& e) {
+    write_profiles(c, col.partial(), tag);
+    const double t = col.partial().bed_t.empty() ? 0.0 : col.partial().bed_t.back();
+    throw std::runtime_error(std::string(e.what()) + " [output up to t = " + std::to_string(t) + " s written to " + c.output_dir + "]");
+  }
+}
+
 int cmd_run(const Config& c) {
   Table t(c);
   Column col(c, t.t);
-  const Summary s = col.run();
+  const Summary s = run_keeping_output(c, col, "");
   write_profiles(c, s, "");
   if (c.plots) plot_run(c, s, "", "mushy1d");
   print_summary("run", s);
@@ -118,7 +139,7 @@ int cmd_ingot(Config c) {
     cv.packing = v.packing;
     cv.packing_constant = v.value;
     Column col(cv, t.t);
-    const Summary s = col.run();
+    const Summary s = run_keeping_output(cv, col, v.label + "_");
     write_profiles(cv, s, v.label + "_");
     if (c.plots) plot_run(cv, s, v.label + "_", "packing " + v.label);
     print_summary(v.label.c_str(), s);
@@ -134,11 +155,12 @@ int cmd_ingot(Config c) {
 }
 
 int cmd_verify(Config c, const std::vector<int>& cells) {
-  if (c.solidification || c.g_initial <= 0 || c.packing != "constant" || c.hindered_exponent != 1.0)
-    throw std::runtime_error("verify needs solidification = false, g_initial > 0, a constant packing and hindered_exponent = 1");
+  if (c.solidification || c.g_initial <= 0 || c.packing != "constant")
+    throw std::runtime_error("verify needs solidification = false, g_initial > 0 and a constant packing");
   Table t(c);
   c.plots = false;
   c.output_times_s = {c.t_end_s};
+  std::printf("# scheme %s, cfl %.3g, hindered exponent %g\n", c.scheme.c_str(), Column(c, t.t).cfl(), c.hindered_exponent);
   std::printf("%8s %12s %8s %10s %10s %12s %12s\n", "cells", "L1_error", "order", "wall_s", "steps", "bed_err_m", "top_err_m");
   double prev = -1;
   int prev_n = 0;
@@ -147,14 +169,15 @@ int cmd_verify(Config c, const std::vector<int>& cells) {
     Column col(c, t.t);
     double v0, st;
     col.settling(c.d_initial_m, v0, st);
-    const Kynch k{c.height_m, c.g_initial, c.packing_constant, v0};
+    const Kynch k{c.height_m, c.g_initial, c.packing_constant, v0, c.hindered_exponent};
     const Summary s = col.run();
     const double e = k.l1_error(s.snapshots.back().g, s.snapshots.back().t);
-    // interface errors at the last report time
+    // interface errors at the last report time: the bed surface as the solver counts it (95% of
+    // g_p) and the suspension top (1% of the suspended fraction)
     const double tb = s.bed_t.back();
     const double order = prev > 0 ? std::log(prev / e) / std::log(double(n) / prev_n) : NAN;
     std::printf("%8d %12.4e %8.3f %10.4f %10ld %12.4e %12.4e\n", n, e, order, s.wall_s, s.steps,
-                s.bed_h.back() - k.bed(tb), s.top_h.back() - k.top(tb));
+                s.bed_h.back() - k.height_of_level(0.95 * c.packing_constant, tb), s.top_h.back() - k.top(tb));
     prev = e;
     prev_n = n;
   }
@@ -177,11 +200,20 @@ int main(int argc, char** argv) {
     Config c = read_config(argv[2]);
     std::vector<int> cells = {50, 100, 200, 400, 800};
     for (int i = 3; i < argc; ++i) {
+      if ((!std::strcmp(argv[i], "--cells") || !std::strcmp(argv[i], "--out")) && i + 1 >= argc)
+        throw std::runtime_error(std::string(argv[i]) + " needs a value");
       if (!std::strcmp(argv[i], "--cells") && i + 1 < argc) {
         cells.clear();
         std::stringstream ss(argv[++i]);
         std::string tok;
-        while (std::getline(ss, tok, ',')) cells.push_back(std::atoi(tok.c_str()));
+        while (std::getline(ss, tok, ',')) {
+          char* end = nullptr;
+          const long v = std::strtol(tok.c_str(), &end, 10);
+          if (tok.empty() || *end != '\0' || v < 4 || v > 10000000)
+            throw std::runtime_error("--cells: '" + tok + "' is not an integer from 4 to 10000000");
+          cells.push_back(static_cast<int>(v));
+        }
+        if (cells.empty()) throw std::runtime_error("--cells: give at least one cell count");
       } else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
         c.output_dir = argv[++i];
       } else throw std::runtime_error(std::string("unknown option ") + argv[i]);

@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The mushy-zone column: Godunov (demand/supply) settling flux, nucleation and growth,
-// SUNDIALS time integration (ARKODE SSP-RK3 or CVODE BDF).
+// SUNDIALS time integration (ARKODE SSP-RK3).
 #include "mushy1d.hpp"
 
 #include <arkode/arkode_erkstep.h>
-#include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_spgmr.h>
 
 #include <algorithm>
 #include <charconv>
@@ -39,9 +37,10 @@ Config parse_config(const std::string& text, const std::string& name) {
   std::istringstream in(text);
   std::string raw;
   int line = 0;
-  std::set<std::string> seen;
+  std::map<std::string, int> seen;  // key -> line, for the checks made after the whole file
   while (std::getline(in, raw)) {
     ++line;
+    if (line == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // UTF-8 byte-order mark
     const auto h = raw.find('#');
     const std::string body = trim(h == std::string::npos ? raw : raw.substr(0, h));
     if (body.empty()) continue;
@@ -51,7 +50,7 @@ Config parse_config(const std::string& text, const std::string& name) {
     auto fail = [&](const std::string& why) -> void {
       throw std::runtime_error(name + ":" + std::to_string(line) + ": " + key + " = '" + val + "': " + why);
     };
-    if (!seen.insert(key).second) fail("key given twice");
+    if (!seen.emplace(key, line).second) fail("key given twice (first on line " + std::to_string(seen[key]) + ")");
     auto num = [&](const std::string& s) {
       double v = 0;
       const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -75,19 +74,25 @@ Config parse_config(const std::string& text, const std::string& name) {
       return false;
     };
     if (key == "height_m") c.height_m = pos();
-    else if (key == "cells") { const double v = pos(); if (v != std::floor(v) || v < 4 || v > 1e7) fail("must be an integer >= 4"); c.cells = int(v); }
+    else if (key == "cells") { const double v = num(val); if (v != std::floor(v) || v < 4 || v > 1e7) fail("must be an integer from 4 to 10000000"); c.cells = int(v); }
     else if (key == "t_end_s") c.t_end_s = pos();
     else if (key == "output_times_s") c.output_times_s = list();
-    else if (key == "integrator") { if (val != "ssp3" && val != "cvode") fail("must be ssp3 or cvode"); c.integrator = val; }
+    else if (key == "scheme") { if (val != "muscl" && val != "godunov") fail("must be muscl or godunov"); c.scheme = val; }
+    else if (key == "limiter") { if (val != "vanleer" && val != "minmod") fail("must be vanleer or minmod"); c.limiter = val; }
+    else if (key == "integrator") { if (val != "ssp3") fail("only ssp3 (explicit SSP-RK3): the CVODE option was removed, see docs/demo_solver.md"); }
+    else if (key == "rtol" || key == "atol") fail("removed with integrator = cvode (the explicit step is set by cfl)");
     else if (key == "cfl") { c.cfl = pos(); }
-    else if (key == "rtol") c.rtol = pos();
-    else if (key == "atol") c.atol = pos();
+    else if (key == "active_range") c.active_range = boolean();
+    else if (key == "packed_tolerance") { c.packed_tolerance = nonneg(); if (c.packed_tolerance >= 0.05) fail("must be below 0.05 (the bed's own 5% criterion)"); }
     else if (key == "rho_s_kg_m3") c.rho_s = pos();
     else if (key == "rho_l_kg_m3") c.rho_l = pos();
     else if (key == "nu_l_m2_s") c.nu_l = pos();
     else if (key == "gravity_m_s2") c.gravity = pos();
-    else if (key == "hindered_exponent") { c.hindered_exponent = pos(); }
-    else if (key == "packing") {
+    else if (key == "hindered_exponent") {
+      c.hindered_exponent = num(val);
+      // f'(g) ~ (1 - g/g_p)^(m-1) is unbounded at g_p for m < 1: no explicit step is stable.
+      if (!(c.hindered_exponent >= 1)) fail("must be >= 1 (below 1 the flux slope is unbounded at the packing fraction, so no time step is stable)");
+    } else if (key == "packing") {
       if (val == "table") c.packing = "table";
       else { c.packing = "constant"; c.packing_constant = num(val); if (!(c.packing_constant > 0 && c.packing_constant < 1)) fail("constant packing fraction must be in (0, 1)"); }
     } else if (key == "table_file") c.table_file = val;
@@ -100,19 +105,55 @@ Config parse_config(const std::string& text, const std::string& name) {
     else if (key == "undercooling_max_k") c.undercooling_max_k = nonneg();
     else if (key == "nuclei_per_m3") c.nuclei_per_m3 = nonneg();
     else if (key == "nucleation_undercooling_k") c.nucleation_undercooling_k = nonneg();
-    else if (key == "nucleation_spread_k") c.nucleation_spread_k = pos();
-    else if (key == "nucleus_diameter_m") c.nucleus_diameter_m = pos();
+    else if (key == "nucleation_spread_k") {
+      c.nucleation_spread_k = num(val);
+      // Narrower pulses overflow the Gaussian's peak and need steps below a microsecond.
+      if (!(c.nucleation_spread_k >= 1e-3)) fail("must be >= 0.001 K (a narrower nucleation pulse is not resolved)");
+    } else if (key == "nucleus_diameter_m") c.nucleus_diameter_m = pos();
     else if (key == "growth_coefficient_m_s_k2") c.growth_coefficient = nonneg();
     else if (key == "output_dir") c.output_dir = val;
     else if (key == "plots") c.plots = boolean();
     else fail("unknown key");
   }
-  if (c.rho_s <= c.rho_l) throw std::runtime_error(name + ": rho_s_kg_m3 must exceed rho_l_kg_m3 (grains sink)");
-  if (c.chi_times_s.size() != c.chi_values.size()) throw std::runtime_error(name + ": chi_times_s and chi_values differ in length");
-  if (!std::is_sorted(c.chi_times_s.begin(), c.chi_times_s.end())) throw std::runtime_error(name + ": chi_times_s must increase");
-  if (c.g_initial > 0 && c.d_initial_m <= 0) throw std::runtime_error(name + ": g_initial > 0 needs d_initial_m > 0");
-  if (c.packing == "constant" && c.g_initial >= c.packing_constant) throw std::runtime_error(name + ": g_initial must be below the packing fraction");
+  auto at = [&](const std::string& key) { return name + ":" + std::to_string(seen[key]) + ": " + key + ": "; };
+  std::vector<std::string> required = {"height_m", "cells", "t_end_s", "output_times_s", "rho_s_kg_m3", "rho_l_kg_m3",
+                                       "nu_l_m2_s", "hindered_exponent", "packing", "solidification"};
+  if (c.packing == "table") required.push_back("chi_values");
+  if (c.solidification)
+    for (const char* k : {"cooling_rate_k_s", "undercooling_max_k", "nuclei_per_m3", "nucleation_undercooling_k",
+                          "nucleation_spread_k", "nucleus_diameter_m", "growth_coefficient_m_s_k2"})
+      required.push_back(k);
+  if (c.g_initial > 0) required.push_back("d_initial_m");
+  std::string missing;
+  for (const auto& k : required)
+    if (!seen.count(k)) missing += (missing.empty() ? "" : ", ") + k;
+  if (!missing.empty()) throw std::runtime_error(name + ": missing required key(s): " + missing + " (docs/demo_solver.md lists them)");
+  if (c.rho_s <= c.rho_l) throw std::runtime_error(at("rho_s_kg_m3") + "must exceed rho_l_kg_m3 (grains sink)");
+  if (seen.count("chi_values") && c.chi_values.size() > 1 && !seen.count("chi_times_s"))
+    throw std::runtime_error(at("chi_values") + "several values need chi_times_s");
+  if (c.packing == "table" && c.chi_times_s.size() != c.chi_values.size())
+    throw std::runtime_error(at("chi_times_s") + "chi_times_s and chi_values differ in length");
+  for (std::size_t k = 1; k < c.chi_times_s.size(); ++k)
+    if (!(c.chi_times_s[k] > c.chi_times_s[k - 1])) throw std::runtime_error(at("chi_times_s") + "times must increase");
+  if (c.packing == "constant" && c.g_initial >= c.packing_constant)
+    throw std::runtime_error(at("g_initial") + "must be below the packing fraction " + std::to_string(c.packing_constant));
+  if (c.g_initial == 0 && !c.solidification)
+    throw std::runtime_error(name + ": no grains: set g_initial > 0 (with d_initial_m) or solidification = true");
+  if (c.g_initial > 0 && !(c.d_initial_m > 0)) throw std::runtime_error(at("d_initial_m") + "must be > 0 with g_initial > 0");
   std::sort(c.output_times_s.begin(), c.output_times_s.end());
+  for (std::size_t k = 0; k < c.output_times_s.size(); ++k) {
+    const double t = c.output_times_s[k];
+    if (!(t > 0 && t <= c.t_end_s))
+      throw std::runtime_error(at("output_times_s") + std::to_string(t) + " s is outside (0, t_end_s = " + std::to_string(c.t_end_s) + " s]");
+    if (k > 0 && t - c.output_times_s[k - 1] < 1e-6)
+      throw std::runtime_error(at("output_times_s") + "two times closer than 1 us (" + std::to_string(t) + " s)");
+  }
+  if (c.output_dir.empty()) {
+    // Default output folder: beside the working directory, named after the case.
+    std::string stem = name.substr(name.find_last_of('/') + 1);
+    if (const auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.erase(dot);
+    c.output_dir = stem + "_out";
+  }
   return c;
 }
 
@@ -125,11 +166,12 @@ Config read_config(const std::string& path) {
 }
 
 Column::Column(const Config& c, const gp_table* table) : cfg_(c), table_(table), cells_(c.cells), dz_(c.height_m / c.cells) {
-  // Single-grain settling speed and St over grain sizes 1 um .. 10 mm, from the library once:
-  // the Appendix A speed needs a nonlinear solve per call, too slow for every cell and stage.
-  const int n = 400;
+  // Single-grain settling speed and St over grain sizes 1 um .. 10 cm, from the library once
+  // (Appendix A's speed needs a nonlinear solve per call, too slow for every cell and stage),
+  // up to the largest size the library answers for.
+  const int n = 500;
   for (int k = 0; k < n; ++k) {
-    const double ld = std::log(1e-6) + (std::log(1e-2) - std::log(1e-6)) * k / (n - 1);
+    const double ld = std::log(1e-6) + (std::log(1e-1) - std::log(1e-6)) * k / (n - 1);
     double st = 0, v = 0;
     const gp_status s = gp_stokes_number_settling(c.rho_s, c.rho_l, c.nu_l * c.rho_l, std::exp(ld), c.gravity, &st, &v);
     if (s < 0) {
@@ -140,22 +182,24 @@ Column::Column(const Config& c, const gp_table* table) : cfg_(c), table_(table),
     v_curve_.push_back(v);
     st_curve_.push_back(st);
   }
-  d_.resize(cells_);
-  v_.resize(cells_);
-  gp_.resize(cells_);
-  st_.resize(cells_);
-  chi_in_.resize(cells_);
-  st_in_.resize(cells_);
-  g_out_.resize(cells_);
-  demand_.resize(cells_);
-  supply_.resize(cells_);
+  if (log_d_.size() < 2) throw std::runtime_error("settling speed: the library's drag law holds below 1 um only for this melt");
+  for (auto* v : {&d_, &v_, &gp_, &st_, &chi_in_, &st_in_, &g_out_, &demand_, &supply_, &g_bot_, &g_top_}) v->resize(cells_);
   flux_.resize(cells_ + 1);
   active_.reserve(cells_);
+  is_active_.assign(cells_, 0);
+  packed_.assign(cells_, 0);
+  hi_ = cells_;
 }
+
+double Column::cfl() const { return cfg_.cfl > 0 ? cfg_.cfl : cfg_.scheme == "muscl" ? 0.45 : 0.9; }
+
+double Column::largest_tabulated_diameter() const { return std::exp(log_d_.back()); }
 
 void Column::settling(double d, double& v, double& st) const {
   const double ld = std::log(std::max(d, 1e-6));
-  if (ld >= log_d_.back()) throw std::runtime_error("grain diameter " + std::to_string(d) + " m beyond the settling curve (Re too large for the drag law)");
+  if (ld >= log_d_.back())
+    throw std::runtime_error("grain diameter " + std::to_string(d) + " m beyond the settling curve (the library's drag law ends at " +
+                             std::to_string(largest_tabulated_diameter()) + " m for this melt)");
   const double h = log_d_[1] - log_d_[0];
   const double s = (ld - log_d_[0]) / h;
   const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(s), log_d_.size() - 2);
@@ -168,6 +212,7 @@ void Column::settling(double d, double& v, double& st) const {
 double Column::chi_at(double t) const {
   const auto& T = cfg_.chi_times_s;
   const auto& X = cfg_.chi_values;
+  if (X.empty()) return 1;  // constant packing: chi unused
   if (t <= T.front()) return X.front();
   if (t >= T.back()) return X.back();
   const std::size_t k = std::upper_bound(T.begin(), T.end(), t) - T.begin();
@@ -195,6 +240,20 @@ std::vector<double> Column::initial_state() const {
   return y;
 }
 
+namespace {
+
+// Below kEmpty a cell neither sends grains nor costs a lookup (its mass stays put: still
+// conserved); without the cut the explicit scheme's exponential tail keeps every cell active.
+constexpr double kEmpty = 1e-12;
+
+double limited_slope(double below, double above, bool minmod) {
+  if (below * above <= 0) return 0;
+  if (minmod) return std::abs(below) < std::abs(above) ? below : above;
+  return 2 * below * above / (below + above);  // van Leer
+}
+
+}  // namespace
+
 int Column::rhs(double t, const double* y, double* ydot) {
   const double* g = y;
   const double* n = y + cells_;
@@ -203,20 +262,24 @@ int Column::rhs(double t, const double* y, double* ydot) {
   const double m = cfg_.hindered_exponent;
   const double chi = chi_at(t);
   ++rhs_calls_;
-  // Active cells hold grains; only they need a size, a speed and a packing fraction. Below
-  // kEmpty a cell neither sends grains nor costs a lookup (its mass stays put: still conserved);
-  // without the cut, the exponential tail of the explicit scheme would keep every cell active.
-  constexpr double kEmpty = 1e-12;
+  // Work only on [lo, hi): below lo the bed is packed for good (no flux, no growth), above hi
+  // (without solidification) nothing is left to move. Their rates are zero.
+  const int lo = cfg_.active_range ? lo_ : 0, hi = cfg_.active_range ? hi_ : cells_;
+  std::fill(ydot, ydot + n_unknowns(), 0.0);
+  visits_ += hi - lo;
   active_.clear();
-  is_active_.assign(cells_, 0);
-  for (int i = 0; i < cells_; ++i)
-    if (g[i] > kEmpty && n[i] > 0) {
-      active_.push_back(i);
-      is_active_[i] = 1;
-    }
+  for (int i = lo; i < hi; ++i) {
+    is_active_[i] = g[i] > kEmpty && n[i] > 0;
+    if (is_active_[i]) active_.push_back(i);
+  }
   for (int i : active_) {
     d_[i] = std::cbrt(6.0 * g[i] / (kPi * n[i]));
-    settling(d_[i], v_[i], st_[i]);
+    try {
+      settling(d_[i], v_[i], st_[i]);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string(e.what()) + ", cell " + std::to_string(i) + " (z = " + std::to_string((i + 0.5) * dz_) +
+                               " m, g = " + std::to_string(g[i]) + ")");
+    }
   }
   if (cfg_.packing == "constant") {
     for (int i : active_) gp_[i] = cfg_.packing_constant;
@@ -229,30 +292,47 @@ int Column::rhs(double t, const double* y, double* ydot) {
     }
     const gp_status s = gp_packing_fraction(table_, na, chi_in_.data(), st_in_.data(), g_out_.data(), nullptr, nullptr);
     lookups_ += static_cast<long>(na);
-    if (s < 0) return 1;  // recoverable for CVODE: retry with a smaller step; ERK stops
+    if (s < 0) return 1;  // recoverable: the caller reports it
     for (std::size_t k = 0; k < na; ++k) gp_[active_[k]] = g_out_[k];
+  }
+  // A cell at or above its packing fraction is bed: it neither sends nor takes grains, and a
+  // cell once packed stays so (packed_) whatever g_pack does later.
+  auto bed = [&](int i) { return packed_[i] || (is_active_[i] && g[i] >= gp_[i]); };
+  // Face states: cell averages (godunov) or limited linear reconstructions (muscl), kept in
+  // [0, g_pack] so that the flux below stays defined.
+  const bool muscl = cfg_.scheme == "muscl", minmod = cfg_.limiter == "minmod";
+  for (int i = lo; i < hi; ++i) {
+    double s = 0;
+    if (muscl && is_active_[i] && i > 0 && i + 1 < cells_) s = limited_slope(g[i] - g[i - 1], g[i + 1] - g[i], minmod);
+    const double cap = is_active_[i] ? gp_[i] : 1.0;
+    g_bot_[i] = std::clamp(g[i] - 0.5 * s, 0.0, cap);
+    g_top_[i] = std::clamp(g[i] + 0.5 * s, 0.0, cap);
   }
   // Demand (what a cell can send down) and supply (what it can take) of the hindered flux
   // f(g) = g v (1 - g/g_p)^m, maximal at g* = g_p / (m + 1).
   auto f = [m](double gg, double v, double gp) { return gg >= gp ? 0.0 : gg * v * std::pow(1.0 - gg / gp, m); };
-  for (int i = 0; i < cells_; ++i) {
+  for (int i = lo; i < hi; ++i) {
     demand_[i] = 0;
-    supply_[i] = -1;  // -1: empty cell, takes the donor's maximum
-  }
-  for (int i : active_) {
+    supply_[i] = -1;  // -1: empty cell, takes the donor's demand
+    if (!is_active_[i]) continue;
+    if (bed(i)) {
+      supply_[i] = 0;
+      continue;
+    }
     const double gstar = gp_[i] / (m + 1);
-    demand_[i] = f(std::min(g[i], gstar), v_[i], gp_[i]);
-    supply_[i] = g[i] >= gp_[i] ? 0.0 : f(std::max(g[i], gstar), v_[i], gp_[i]);
+    demand_[i] = f(std::min(g_bot_[i], gstar), v_[i], gp_[i]);
+    supply_[i] = f(std::max(g_top_[i], gstar), v_[i], gp_[i]);
   }
-  // Downward flux through the face below cell i (face i); faces 0 (floor) and N (top) are closed.
-  flux_[0] = flux_[cells_] = 0;
-  for (int i = 1; i < cells_; ++i) {
+  // Downward flux through the face below cell i (face i); faces 0 (floor) and N (top) are closed,
+  // and so are faces lo (top of the bed for good) and hi (nothing above sends).
+  std::fill(flux_.begin() + lo, flux_.begin() + hi + 1, 0.0);
+  for (int i = std::max(lo + 1, 1); i < hi; ++i) {
     const double dem = demand_[i];  // donor: cell i (above face i), receiver: cell i-1
-    if (dem == 0) { flux_[i] = 0; continue; }  // empty donor: no work
+    if (dem == 0) continue;
     const double sup = supply_[i - 1];
     flux_[i] = sup < 0 ? dem : std::min(dem, sup);
   }
-  for (int i = 0; i < cells_; ++i) {
+  for (int i = lo; i < hi; ++i) {
     dg[i] = (flux_[i + 1] - flux_[i]) / dz_;
     // grains carried with the volume flux: number per envelope volume of the donor cell
     const double in = flux_[i + 1] > 0 ? flux_[i + 1] * n[i + 1] / g[i + 1] : 0.0;
@@ -268,10 +348,10 @@ int Column::rhs(double t, const double* y, double* ydot) {
                        std::exp(-0.5 * std::pow((dT - cfg_.nucleation_undercooling_k) / sig, 2)) * dTdt;
     const double v_tip = cfg_.growth_coefficient * dT * dT;
     const double v_nuc = kPi / 6 * std::pow(cfg_.nucleus_diameter_m, 3);
-    for (int i = 0; i < cells_; ++i) {
-      // Growth and nucleation stop at the local packing fraction (the envelope fraction of this
-      // model never exceeds it; solid growth inside a packed bed is not tracked).
-      const double room = is_active_[i] ? std::max(0.0, 1.0 - g[i] / gp_[i]) : 1.0;
+    for (int i = lo; i < hi; ++i) {
+      // Growth and nucleation stop at the local packing fraction, and in the bed (solid growth
+      // inside a packed bed is not tracked).
+      const double room = !is_active_[i] ? 1.0 : bed(i) ? 0.0 : std::max(0.0, 1.0 - g[i] / gp_[i]);
       const double d = is_active_[i] ? d_[i] : cfg_.nucleus_diameter_m;
       const double growth = n[i] * kPi * d * d * v_tip * room;
       const double nucleation = nuc * room;
@@ -284,21 +364,34 @@ int Column::rhs(double t, const double* y, double* ydot) {
   return 0;
 }
 
+void Column::update_range(const double* y) {
+  // After rhs(t, y): is_active_ and gp_ hold this state's values over the range.
+  const int lo = cfg_.active_range ? lo_ : 0, hi = cfg_.active_range ? hi_ : cells_;
+  for (int i = lo; i < hi; ++i)
+    if (is_active_[i] && y[i] >= gp_[i] * (1 - std::max(cfg_.packed_tolerance, 1e-9))) packed_[i] = 1;
+  if (!cfg_.active_range) return;
+  while (lo_ < cells_ && packed_[lo_]) ++lo_;
+  if (!cfg_.solidification) {
+    // Without sources grains only move down: nothing above the highest occupied cell moves.
+    int top = lo_;
+    for (int i = cells_ - 1; i >= lo_; --i)
+      if (y[i] > kEmpty) {
+        top = i + 1;
+        break;
+      }
+    hi_ = std::max(top, lo_);
+    for (int i = hi_; i < cells_; ++i) is_active_[i] = 0;  // stale beyond the range
+  }
+}
+
 namespace {
 
 struct Sundials {
   SUNContext ctx = nullptr;
-  N_Vector y = nullptr, constraints = nullptr;
+  N_Vector y = nullptr;
   void* mem = nullptr;
-  SUNLinearSolver ls = nullptr;
-  bool cvode = false;
   ~Sundials() {
-    if (mem) {
-      if (cvode) CVodeFree(&mem);
-      else ERKStepFree(&mem);
-    }
-    if (ls) SUNLinSolFree(ls);
-    if (constraints) N_VDestroy(constraints);
+    if (mem) ERKStepFree(&mem);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
   }
@@ -308,10 +401,17 @@ void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string(what) + " failed with SUNDIALS flag " + std::to_string(flag));
 }
 
+// ARKODE's own error print repeats what the failure message says (with less context).
+void quiet_errors(int, const char*, const char*, char*, void*) {}
+
 int rhs_adapter(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* col = static_cast<Column*>(user);
   try {
-    return col->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    if (col->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) != 0) {
+      col->rhs_error = "packing fraction lookup failed";
+      return -1;
+    }
+    return 0;
   } catch (const std::exception& e) {
     col->rhs_error = e.what();
     return -1;
@@ -322,56 +422,65 @@ int rhs_adapter(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
 
 Summary Column::run() {
   const auto wall0 = std::chrono::steady_clock::now();
-  Summary sum;
+  sum_ = Summary{};
+  Summary& sum = sum_;
+  lookups_ = rhs_calls_ = visits_ = 0;
+  std::fill(packed_.begin(), packed_.end(), 0);
+  lo_ = 0;
+  hi_ = cells_;
   Sundials s;
   check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
   const int N = n_unknowns();
   s.y = N_VNew_Serial(N, s.ctx);
   std::vector<double> y0 = initial_state();
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y));
-  // CFL step of the explicit scheme from the largest grain speed over the next report interval:
-  // current largest grain plus what it can grow (tip speed A dT_max^2) in that interval.
+  std::vector<double> ydot(N), g_prev(y0.begin(), y0.begin() + cells_), gp_prev(cells_, 1.0);
+  rhs(0, y0.data(), ydot.data());
+  for (int i = 0; i < cells_; ++i)
+    if (is_active_[i] && y0[i] >= gp_[i])
+      throw std::runtime_error("g_initial = " + std::to_string(cfg_.g_initial) + " is at or above the packing fraction " +
+                               std::to_string(gp_[i]) + " of its grains (St " + std::to_string(st_[i]) + ", chi " +
+                               std::to_string(chi_at(0)) + "): a suspension starts below it");
+  for (int i = 0; i < cells_; ++i)
+    if (is_active_[i]) gp_prev[i] = gp_[i];
+  update_range(y0.data());
+  // Step for the next report interval: the CFL step of the largest grain speed (|f'| <= v for
+  // m >= 1), that grain being the largest present plus what it can grow (tip speed A dT_max^2)
+  // in the interval; and while the nucleation pulse passes, a tenth of its width in time.
   const double v_tip_max = cfg_.solidification ? cfg_.growth_coefficient * std::pow(cfg_.undercooling_max_k, 2) : 0.0;
-  auto cfl_step = [&](const double* y, double interval) {
+  auto step_for = [&](const double* y, double t0, double interval) {
     double d_big = std::max(cfg_.d_initial_m, cfg_.nucleus_diameter_m);
     for (int i = 0; i < cells_; ++i)
-      if (y[i] > 0 && y[cells_ + i] > 0) d_big = std::max(d_big, std::cbrt(6.0 * y[i] / (kPi * y[cells_ + i])));
-    d_big += 2.0 * v_tip_max * interval;
+      if (y[i] > kEmpty && y[cells_ + i] > 0) d_big = std::max(d_big, std::cbrt(6.0 * y[i] / (kPi * y[cells_ + i])));
+    d_big = std::min(d_big + 2.0 * v_tip_max * interval, 0.999 * largest_tabulated_diameter());
     double v_max = 0, st_dummy = 0;
     settling(d_big, v_max, st_dummy);
-    return cfg_.cfl * dz_ / v_max;
+    double h = cfl() * dz_ / v_max;
+    if (cfg_.solidification && cfg_.cooling_rate_k_s > 0) {
+      const double rate = cfg_.cooling_rate_k_s, sig = cfg_.nucleation_spread_k;
+      const double t_nuc = cfg_.nucleation_undercooling_k / rate, width = 8 * sig / rate;
+      const bool pulse = t0 < t_nuc + width && t0 + interval > t_nuc - width && t_nuc - width < cfg_.undercooling_max_k / rate;
+      if (pulse) h = std::min(h, 0.1 * sig / rate);
+    }
+    return std::min(h, interval);
   };
-  if (cfg_.integrator == "ssp3") {
-    // SSP-RK3 (Shu-Osher): three forward-Euler stages in convex combination, so the bounds
-    // 0 <= g <= g_pack of the Godunov step hold at CFL <= 1.
-    s.mem = ERKStepCreate(rhs_adapter, 0.0, s.y, s.ctx);
-    const double c[3] = {0, 1, 0.5}, A[9] = {0, 0, 0, 1, 0, 0, 0.25, 0.25, 0}, b[3] = {1.0 / 6, 1.0 / 6, 2.0 / 3};
-    ARKodeButcherTable B = ARKodeButcherTable_Create(3, 3, 0, const_cast<double*>(c), const_cast<double*>(A), const_cast<double*>(b), nullptr);
-    check(ERKStepSetTable(s.mem, B), "ERKStepSetTable");
-    ARKodeButcherTable_Free(B);
-    check(ERKStepSetUserData(s.mem, this), "ERKStepSetUserData");
-    check(ERKStepSetMaxNumSteps(s.mem, 100000000), "ERKStepSetMaxNumSteps");
-  } else {
-    s.cvode = true;
-    s.mem = CVodeCreate(CV_BDF, s.ctx);
-    check(CVodeInit(s.mem, rhs_adapter, 0.0, s.y), "CVodeInit");
-    check(CVodeSetUserData(s.mem, this), "CVodeSetUserData");
-    check(CVodeSStolerances(s.mem, cfg_.rtol, cfg_.atol), "CVodeSStolerances");
-    s.ls = SUNLinSol_SPGMR(s.y, SUN_PREC_NONE, 20, s.ctx);
-    check(CVodeSetLinearSolver(s.mem, s.ls, nullptr), "CVodeSetLinearSolver");
-    s.constraints = N_VNew_Serial(N, s.ctx);
-    N_VConst(1.0, s.constraints);  // every unknown >= 0
-    check(CVodeSetConstraints(s.mem, s.constraints), "CVodeSetConstraints");
-    check(CVodeSetMaxNumSteps(s.mem, 1000000), "CVodeSetMaxNumSteps");
-  }
+  // SSP-RK3 (Shu-Osher): three forward-Euler stages in convex combination, so the bounds of the
+  // forward-Euler step (0 <= g <= g_pack at the scheme's CFL limit) hold for the whole step.
+  s.mem = ERKStepCreate(rhs_adapter, 0.0, s.y, s.ctx);
+  const double c[3] = {0, 1, 0.5}, A[9] = {0, 0, 0, 1, 0, 0, 0.25, 0.25, 0}, b[3] = {1.0 / 6, 1.0 / 6, 2.0 / 3};
+  ARKodeButcherTable B = ARKodeButcherTable_Create(3, 3, 0, const_cast<double*>(c), const_cast<double*>(A), const_cast<double*>(b), nullptr);
+  check(ERKStepSetTable(s.mem, B), "ERKStepSetTable");
+  ARKodeButcherTable_Free(B);
+  check(ERKStepSetUserData(s.mem, this), "ERKStepSetUserData");
+  check(ERKStepSetErrHandlerFn(s.mem, quiet_errors, nullptr), "ERKStepSetErrHandlerFn");
+  check(ERKStepSetMaxNumSteps(s.mem, 100000000), "ERKStepSetMaxNumSteps");
   auto mass = [&](const double* y) {
     double m = 0;
     for (int i = 0; i < cells_; ++i) m += y[i] * dz_;
     return m;
   };
   sum.mass_initial = mass(N_VGetArrayPointer(s.y));
-  std::vector<double> outs = cfg_.output_times_s;
-  outs.erase(std::remove_if(outs.begin(), outs.end(), [&](double x) { return x <= 0 || x > cfg_.t_end_s; }), outs.end());
+  const std::vector<double>& outs = cfg_.output_times_s;  // in (0, t_end], checked by the parser
   // Bed tracking on a fixed grid of 200 report times plus the outputs.
   std::vector<double> times;
   for (int k = 1; k <= 200; ++k) times.push_back(cfg_.t_end_s * k / 200);
@@ -379,38 +488,55 @@ Summary Column::run() {
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
   double t = 0;
-  std::vector<double> ydot(N);
   for (double tout : times) {
-    int flag;
-    if (s.cvode) flag = CVode(s.mem, tout, s.y, &t, CV_NORMAL);
-    else {
-      check(ERKStepSetFixedStep(s.mem, std::min(cfl_step(N_VGetArrayPointer(s.y), tout - t), tout - t)), "ERKStepSetFixedStep");
-      check(ERKStepSetStopTime(s.mem, tout), "ERKStepSetStopTime");
-      flag = ERKStepEvolve(s.mem, tout, s.y, &t, ARK_NORMAL);
-    }
+    check(ERKStepSetFixedStep(s.mem, step_for(N_VGetArrayPointer(s.y), t, tout - t)), "ERKStepSetFixedStep");
+    check(ERKStepSetStopTime(s.mem, tout), "ERKStepSetStopTime");
+    const double t_before = t;
+    const int flag = ERKStepEvolve(s.mem, tout, s.y, &t, ARK_NORMAL);
     if (flag < 0)
-      throw std::runtime_error("time integration failed at t = " + std::to_string(t) + " s (SUNDIALS flag " +
-                               std::to_string(flag) + ")" + (rhs_error.empty() ? "" : ": " + rhs_error));
+      throw std::runtime_error("time integration failed between t = " + std::to_string(t_before) + " and " + std::to_string(tout) +
+                               " s (SUNDIALS flag " + std::to_string(flag) + ")" + (rhs_error.empty() ? "" : ": " + rhs_error));
     const double* y = N_VGetArrayPointer(s.y);
-    // Bounds: never negative, never above the local packing fraction; no NaN.
+    // Bounds: never negative, never above the local packing fraction, except in the bed when
+    // g_pack fell below what it holds; no NaN.
     rhs(t, y, ydot.data());  // refreshes the cell sizes and packing fractions
     double gmin = 0, over = 0;
+    int worst = -1;
     for (int i = 0; i < cells_; ++i) {
-      if (!std::isfinite(y[i]) || !std::isfinite(y[cells_ + i])) throw std::runtime_error("non-finite state in cell " + std::to_string(i) + " at t = " + std::to_string(t));
+      if (!std::isfinite(y[i]) || !std::isfinite(y[cells_ + i]))
+        throw std::runtime_error("non-finite state in cell " + std::to_string(i) + " at t = " + std::to_string(t) + " s");
       gmin = std::min(gmin, y[i]);
-      if (is_active_[i]) over = std::max(over, y[i] / gp_[i]);
+      if (is_active_[i] && !packed_[i] && i >= lo_ && i < hi_) {
+        // A cell fills up to its g_pack, which may have been higher earlier in the interval.
+        const double r = y[i] / std::max({gp_[i], gp_prev[i], g_prev[i]});
+        if (r > over) {
+          over = r;
+          worst = i;
+        }
+      }
     }
     sum.min_g = std::min(sum.min_g, gmin);
     sum.max_g_over_pack = std::max(sum.max_g_over_pack, over);
     if (gmin < -1e-12 || over > 1 + 1e-9)
       throw std::runtime_error("bounds violated at t = " + std::to_string(t) + " s: min g = " + std::to_string(gmin) +
-                               ", max g/g_pack = " + std::to_string(over) + " (time step above the stable limit? lower cfl)");
-    // Bed: top of the cells within 5% of their packing fraction, counted from the floor (with a
-    // hindered exponent m > 1 the last few percent are approached slowly: consolidation).
+                               ", max g/g_pack = " + std::to_string(over) + (worst >= 0 ? " in cell " + std::to_string(worst) : "") +
+                               " (cfl " + std::to_string(cfl()) + " above the scheme's stable limit?)");
+    update_range(y);
+    std::copy(y, y + cells_, g_prev.begin());
+    for (int i = 0; i < cells_; ++i)
+      if (is_active_[i]) gp_prev[i] = gp_[i];
+    // Bed: from the floor, the packed cells and those within 5% of their packing fraction (with
+    // a hindered exponent m > 1 the last few percent are approached slowly: consolidation).
     int top_bed = 0;
-    while (top_bed < cells_ && is_active_[top_bed] && y[top_bed] >= 0.95 * gp_[top_bed]) ++top_bed;
-    int top_susp = cells_;
-    while (top_susp > 0 && y[top_susp - 1] < 1e-3) --top_susp;  // g < 1e-3 counts as clear liquid
+    while (top_bed < cells_ && (packed_[top_bed] || (is_active_[top_bed] && y[top_bed] >= 0.95 * gp_[top_bed]))) ++top_bed;
+    // Suspension top: the highest cell holding 1% of the largest suspended fraction.
+    double g_susp = 0;
+    for (int i = top_bed; i < cells_; ++i) g_susp = std::max(g_susp, y[i]);
+    int top_susp = top_bed;
+    if (g_susp > kEmpty) {
+      top_susp = cells_;
+      while (top_susp > top_bed && y[top_susp - 1] < 0.01 * g_susp) --top_susp;
+    }
     sum.bed_t.push_back(t);
     sum.bed_h.push_back(top_bed * dz_);
     sum.top_h.push_back(top_susp * dz_);
@@ -422,10 +548,11 @@ Summary Column::run() {
       for (int i = 0; i < cells_; ++i) {
         sn.g.push_back(y[i]);
         sn.n.push_back(y[cells_ + i]);
-        const bool act = is_active_[i];
+        const bool act = is_active_[i];  // in the bed for good: its values when it packed
         sn.d.push_back(act ? d_[i] : 0.0);
         sn.g_pack.push_back(act ? gp_[i] : 0.0);
         sn.st.push_back(act ? st_[i] : 0.0);
+        sn.packed.push_back(packed_[i]);
       }
       sum.snapshots.push_back(std::move(sn));
     }
@@ -436,15 +563,12 @@ Summary Column::run() {
   const double ref = std::max(sum.mass_initial + sum.mass_sources, 1e-300);
   sum.mass_error_rel = std::abs(sum.mass_final - sum.mass_initial - sum.mass_sources) / ref;
   sum.final_bed_height_m = sum.bed_h.empty() ? 0 : sum.bed_h.back();
-  if (s.cvode) {
-    CVodeGetNumSteps(s.mem, &sum.steps);
-    CVodeGetNumRhsEvals(s.mem, &sum.rhs_evals);
-  } else {
-    ERKStepGetNumSteps(s.mem, &sum.steps);
-    ERKStepGetNumRhsEvals(s.mem, &sum.rhs_evals);
-  }
+  for (int i = 0; i < cells_; ++i) sum.nuclei_per_m2 += y[cells_ + i] * dz_;
+  ERKStepGetNumSteps(s.mem, &sum.steps);
+  ERKStepGetNumRhsEvals(s.mem, &sum.rhs_evals);
   sum.lookups = lookups_;
   sum.rhs_calls = rhs_calls_;
+  sum.cell_visits = visits_;
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return sum;
 }

@@ -12,50 +12,58 @@
 
 namespace mushy {
 
+// Every default below is listed in docs/demo_solver.md; keys without one are required.
 struct Config {
   // column and numerics
-  double height_m = 0.5;
-  int cells = 400;
-  double t_end_s = 600;
-  std::vector<double> output_times_s = {60, 120, 300, 600};
-  std::string integrator = "ssp3";  // ssp3: ARKODE explicit SSP-RK3 at a CFL step; cvode: BDF
-  double cfl = 0.9;
-  double rtol = 1e-6, atol = 1e-10;  // cvode only
+  double height_m = 0;
+  int cells = 0;
+  double t_end_s = 0;
+  std::vector<double> output_times_s;
+  std::string scheme = "muscl";     // muscl: second-order TVD (van Leer); godunov: first order
+  std::string limiter = "vanleer";  // muscl's slope limiter: vanleer | minmod
+  double cfl = 0;                   // 0: the scheme's default (muscl 0.45, godunov 0.9)
+  bool active_range = true;         // work only between the packed bed and the suspension top
+  // A cell within this fraction of its g_pack is packed for good (with m > 1 a bed approaches
+  // g_pack only as t -> infinity; the flux it then still takes is ~ tolerance^m of the maximum).
+  double packed_tolerance = 1e-3;
   // melt and grains (SI)
-  double rho_s = 7300, rho_l = 7100, nu_l = 1e-6, gravity = 9.81;
-  double hindered_exponent = 1.0;   // u = v_sed (1 - g/g_pack)^m
+  double rho_s = 0, rho_l = 0, nu_l = 0, gravity = 9.81;
+  double hindered_exponent = 0;  // u = v_sed (1 - g/g_pack)^m, m >= 1
   // packing fraction: "table" (libgrainpack) or a constant
-  std::string packing = "table";
-  double packing_constant = 0.45;
-  std::string table_file;            // empty: the library's built-in table
-  std::vector<double> chi_times_s = {0}, chi_values = {0.6};  // chi(t), piecewise linear
+  std::string packing;
+  double packing_constant = 0;
+  std::string table_file;  // empty: the library's built-in table
+  std::vector<double> chi_times_s = {0}, chi_values;  // chi(t), piecewise linear
   // initial state
   double g_initial = 0, d_initial_m = 0;  // uniform suspension (verification); 0 = none
   // solidification
-  bool solidification = true;
-  double cooling_rate_k_s = 0.02, undercooling_max_k = 6;
-  double nuclei_per_m3 = 1e9, nucleation_undercooling_k = 1.5, nucleation_spread_k = 0.5;
-  double nucleus_diameter_m = 20e-6;
-  double growth_coefficient = 2e-7;  // tip speed v = A dT^2, m/(s K^2)
+  bool solidification = false;
+  double cooling_rate_k_s = 0, undercooling_max_k = 0;
+  double nuclei_per_m3 = 0, nucleation_undercooling_k = 0, nucleation_spread_k = 0;
+  double nucleus_diameter_m = 0;
+  double growth_coefficient = 0;  // tip speed v = A dT^2, m/(s K^2)
   // output
-  std::string output_dir = "demo_out";
+  std::string output_dir;  // default: <case file name without extension>_out
   bool plots = true;
-  bool quiet = false;
 };
 
 Config read_config(const std::string& path);
+// name: the file name used in messages (and for the default output_dir).
 Config parse_config(const std::string& text, const std::string& name);
 
 struct Snapshot {
   double t;
   std::vector<double> g, n, d, g_pack, st;
+  std::vector<char> packed;
 };
 
 struct Summary {
   double final_bed_height_m = 0, time_to_pack_s = -1, mass_initial = 0, mass_final = 0,
          mass_sources = 0, mass_error_rel = 0, max_g_over_pack = 0, min_g = 0;
   long steps = 0, rhs_evals = 0, lookups = 0;
-  long rhs_calls = 0;  // all right-hand-side evaluations, the integrator's and the bound checks'
+  long rhs_calls = 0;    // all right-hand-side evaluations, the integrator's and the bound checks'
+  long cell_visits = 0;  // cells the right-hand sides worked on (the active range's measure)
+  double nuclei_per_m2 = 0;  // grains nucleated per unit column cross-section
   double wall_s = 0;
   std::vector<double> bed_t, bed_h, top_h;  // bed height and suspension top vs time
   std::vector<Snapshot> snapshots;
@@ -65,7 +73,10 @@ class Column {
  public:
   // The table handle is borrowed; it must outlive the column (and may be shared by threads).
   Column(const Config& c, const gp_table* table);
+  // Runs to t_end. Throws std::runtime_error on a failure; partial() then holds what was
+  // computed up to it (snapshots and bed history), for writing out.
   Summary run();
+  const Summary& partial() const { return sum_; }
   // Right-hand side of the semi-discrete system; public for the tests. Returns 0, or 1 if a
   // library lookup failed recoverably.
   int rhs(double t, const double* y, double* ydot);
@@ -73,22 +84,29 @@ class Column {
   double dz() const { return dz_; }
   // Settling speed and St of a grain of envelope diameter d (cached curve of the library's).
   void settling(double d, double& v, double& st) const;
+  double largest_tabulated_diameter() const;
   double chi_at(double t) const;
   std::vector<double> initial_state() const;
   double packing_of(double st, double chi) const;
+  double cfl() const;  // the Courant number in use
 
  private:
+  void update_range(const double* y);  // the active range and the bed, at report times
   Config cfg_;
   const gp_table* table_;
   int cells_;
   double dz_;
   std::vector<double> log_d_, v_curve_, st_curve_;
   // scratch (one column per solver; not shared across threads)
-  std::vector<double> d_, v_, gp_, st_, demand_, supply_, flux_;
+  std::vector<double> d_, v_, gp_, st_, demand_, supply_, flux_, g_bot_, g_top_;
   std::vector<double> chi_in_, st_in_, g_out_;  // gathered lookup batch over the active cells
   std::vector<int> active_;
   std::vector<char> is_active_;
-  long lookups_ = 0, rhs_calls_ = 0;
+  // Packed cells are bed for good (docs/demo_solver.md): set at report times, never cleared.
+  std::vector<char> packed_;
+  int lo_ = 0, hi_ = 0;  // the right-hand side works on cells [lo_, hi_)
+  long lookups_ = 0, rhs_calls_ = 0, visits_ = 0;
+  Summary sum_;
 
  public:
   std::string rhs_error;  // message of the last failed right-hand side, for the diagnostic
