@@ -92,7 +92,12 @@ Case parse_case(const std::string& text, const std::string& name) {
          cs.shape = c.value; }},
       {"theta_deg", [&](const Ctx& c) { cs.theta_deg = positive(c); if (cs.theta_deg >= 180) c.fail("must be < 180"); }},
       {"n_spheres", [&](const Ctx& c) { cs.n_spheres = integer(c, 1); }},
-      {"sphere_inset", [&](const Ctx& c) { cs.sphere_inset = nonneg(c); if (cs.sphere_inset > 1) c.fail("must be in [0, 1]"); }},
+      {"sphere_inset", [&](const Ctx& c) {
+         cs.sphere_inset_volume = c.value == "volume";  // solved for at set-up (make_template)
+         if (cs.sphere_inset_volume) return;
+         cs.sphere_inset = nonneg(c);
+         if (cs.sphere_inset > 1) c.fail("must be in [0, 1], or volume");
+       }},
       {"xi", [&](const Ctx& c) { cs.xi = nonneg(c); if (cs.xi > 1) c.fail("must be in [0, 1]"); }},
       {"aspect", [&](const Ctx& c) { cs.aspect = number(c, c.value); if (!(cs.aspect >= 1)) c.fail("must be >= 1 (prolate)"); }},
       {"sphere_file", [&](const Ctx& c) { cs.sphere_file = c.value; }},

@@ -17,6 +17,7 @@ struct Case {
   double theta_deg = 45;
   int n_spheres = 527;             // dendrite surface spheres; spheroid axis spheres
   double sphere_inset = 1;         // dendrite sphere centres this many radii inside the surface
+  bool sphere_inset_volume = false;  // sphere_inset = volume: the inset whose contact shape has the envelope's volume
   double xi = 1.0;
   double aspect = 1.5625;          // spheroid a/b (Table I: 1.25:0.8:0.8)
   std::string sphere_file;

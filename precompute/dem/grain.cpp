@@ -240,28 +240,106 @@ std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r,
 
 }  // namespace
 
+namespace {
+
+// Sphere centres and radius (unit frame) for about n_target spheres: bisection on the radius for
+// the count nearest the target.
+struct Layout {
+  std::vector<Vector3d> centres;
+  double r;
+};
+Layout dendrite_layout(const std::vector<Face>& faces, int n_target, double inset) {
+  double lo = 1e-3, hi = 1.0;
+  Layout best{{}, hi};
+  for (int it = 0; it < 40; ++it) {
+    const double r = std::sqrt(lo * hi);
+    auto c = dendrite_centres(faces, r, inset);
+    if (best.centres.empty() || std::abs(int(c.size()) - n_target) < std::abs(int(best.centres.size()) - n_target)) best = {c, r};
+    if (static_cast<int>(c.size()) == n_target) break;
+    (static_cast<int>(c.size()) > n_target ? lo : hi) = r;
+  }
+  return best;
+}
+
+double surface_distance(const Vector3d& p, const std::vector<Face>& faces);
+
+}  // namespace
+
+GrownVolume dendrite_contact_volume(double theta_rad, int n_target, double inset, int n_per_axis, std::uint64_t seed) {
+  const double h = 1.0 / std::tan(0.5 * theta_rad);
+  const auto faces = dendrite_faces(h);
+  const Layout lay = dendrite_layout(faces, n_target, inset);
+  const double r = lay.r, depth = inset * r;
+  // Uniform grid of the centres, cell 2r: a point's spheres are in its cell and the 26 around.
+  const double L = 1 + h + r, cell = 2 * r;
+  const int nc = static_cast<int>(std::ceil(2 * L / cell));
+  std::vector<std::vector<int>> grid(static_cast<std::size_t>(nc) * nc * nc);
+  auto cell_of = [&](double x) { return std::clamp(static_cast<int>((x + L) / cell), 0, nc - 1); };
+  for (std::size_t k = 0; k < lay.centres.size(); ++k) {
+    const Vector3d& c = lay.centres[k];
+    grid[(static_cast<std::size_t>(cell_of(c.z())) * nc + cell_of(c.y())) * nc + cell_of(c.x())].push_back(static_cast<int>(k));
+  }
+  auto in_sphere = [&](const Vector3d& p) {
+    const int ix = cell_of(p.x()), iy = cell_of(p.y()), iz = cell_of(p.z());
+    for (int z = std::max(0, iz - 1); z <= std::min(nc - 1, iz + 1); ++z)
+      for (int y = std::max(0, iy - 1); y <= std::min(nc - 1, iy + 1); ++y)
+        for (int x = std::max(0, ix - 1); x <= std::min(nc - 1, ix + 1); ++x)
+          for (int k : grid[(static_cast<std::size_t>(z) * nc + y) * nc + x])
+            if ((lay.centres[k] - p).squaredNorm() < r * r) return true;
+    return false;
+  };
+  // Stratified sampling (one jittered point per cell of an n^3 grid over the bounding cube):
+  // only points where the two shapes differ count, so the error is that of the shell.
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double step = 2 * L / n_per_axis;
+  long added = 0, removed = 0;
+  for (int iz = 0; iz < n_per_axis; ++iz)
+    for (int iy = 0; iy < n_per_axis; ++iy)
+      for (int ix = 0; ix < n_per_axis; ++ix) {
+        const Vector3d p(-L + (ix + u(rng)) * step, -L + (iy + u(rng)) * step, -L + (iz + u(rng)) * step);
+        const bool env = inside_dendrite_envelope(p, h);
+        // The contact shape: the spheres, and the envelope deeper than their centres (behind them).
+        bool contact = in_sphere(p);
+        if (!contact && env) contact = surface_distance(p, faces) > depth;
+        added += contact && !env;
+        removed += env && !contact;
+      }
+  const double v_env = detail::dendrite_shape(theta_rad).volume, cellv = step * step * step;
+  const double diff = double(added - removed) * cellv / v_env;
+  // Bound of the stratified estimate: the Bernoulli error of the differing points.
+  const double se = std::sqrt(double(added + removed)) * cellv / v_env;
+  return {1 + diff, se};
+}
+
+double matched_dendrite_inset(double theta_rad, int n_target, int n_per_axis) {
+  // The contact shape's volume falls as the spheres sink in: bisection for the envelope's volume.
+  // The layout jumps with the inset (count and radius), so the ratio does too: keep the inset
+  // evaluated whose ratio came closest to 1.
+  double lo = 0, hi = 1, best = 1, best_err = 1e300;
+  for (int it = 0; it < 12; ++it) {
+    const double mid = 0.5 * (lo + hi), ratio = dendrite_contact_volume(theta_rad, n_target, mid, n_per_axis).ratio;
+    if (std::abs(ratio - 1) < best_err) {
+      best_err = std::abs(ratio - 1);
+      best = mid;
+    }
+    (ratio > 1 ? lo : hi) = mid;
+  }
+  return best;
+}
+
 GrainTemplate make_dendrite(double theta_rad, double d_env, int n_target, double inset_fraction) {
   if (n_target < 6) throw std::invalid_argument("dendrite needs at least 6 contact spheres");
   const detail::ShapeParams p = detail::dendrite_shape(theta_rad);  // cube half-side 1
   const double h = 1.0 / std::tan(0.5 * theta_rad);
   const double scale = d_env / std::cbrt(6.0 * p.volume / kPi);  // metres per unit
   const auto faces = dendrite_faces(h);
-  // Bisection on the radius (unit frame) for the count nearest the target.
-  double lo = 1e-3, hi = 1.0;
-  std::vector<Vector3d> best;
-  double best_r = hi;
-  for (int it = 0; it < 40; ++it) {
-    const double r = std::sqrt(lo * hi);
-    auto c = dendrite_centres(faces, r, inset_fraction);
-    if (best.empty() || std::abs(int(c.size()) - n_target) < std::abs(int(best.size()) - n_target)) {
-      best = c;
-      best_r = r;
-    }
-    if (static_cast<int>(c.size()) == n_target) break;
-    (static_cast<int>(c.size()) > n_target ? lo : hi) = r;
-  }
+  const Layout lay = dendrite_layout(faces, n_target, inset_fraction);
+  const std::vector<Vector3d>& best = lay.centres;
+  const double best_r = lay.r;
   GrainTemplate g;
   g.description = "dendrite theta=" + std::to_string(theta_rad * 180 / kPi) + "deg";
+  g.sphere_inset = inset_fraction;
   for (const auto& c : best) g.spheres.push_back({c * scale, best_r * scale});
   Moments mo;
   for (const auto& f : faces) mo.add_triangle(f.apex, f.b1, f.b2);
@@ -295,6 +373,12 @@ double triangle_distance(const Vector3d& p, const Face& f) {
   }
   if (pos == 3 || neg == 3) return std::abs(d);  // projects inside the face
   return std::min({segment_distance(p, f.apex, f.b1), segment_distance(p, f.b1, f.b2), segment_distance(p, f.b2, f.apex)});
+}
+
+double surface_distance(const Vector3d& p, const std::vector<Face>& faces) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& f : faces) d = std::min(d, triangle_distance(p, f));
+  return d;
 }
 
 }  // namespace

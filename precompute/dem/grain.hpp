@@ -27,6 +27,7 @@ struct GrainTemplate {
   Eigen::Vector3d inertia_per_mass;   // principal moments / mass, body axes, m^2
   double bounding_radius = 0;         // max |pos| + radius over spheres, m
   double max_sphere_radius = 0;
+  double sphere_inset = 1;            // dendrites: depth of the sphere centres, in radii
   // Body-frame hash of the spheres, for contact search against another grain's spheres.
   double cell = 0;
   Eigen::Vector3d grid_lo;
@@ -58,6 +59,14 @@ struct GrownVolume {
   double ratio, se;
 };
 GrownVolume dendrite_grown_volume(double theta_rad, double grow_fraction, long n_points, std::uint64_t seed = 1);
+// Volume enclosed by the contact surface of the dendrite clump make_dendrite(theta, ., n_target,
+// inset) over the envelope's volume: the points inside a contact sphere, or inside the envelope
+// deeper than the sphere centres (behind the sphere layer). Stratified Monte Carlo over n^3
+// points of the bounding cube; se bounds the sampling error.
+GrownVolume dendrite_contact_volume(double theta_rad, int n_target, double inset, int n_per_axis = 160, std::uint64_t seed = 1);
+// The inset at which that volume equals the envelope's (sphere_inset = volume): the packing
+// fraction then counts the volume the grains present to each other (docs/validation.md §10).
+double matched_dendrite_inset(double theta_rad, int n_target, int n_per_axis = 160);
 // Globular envelope: the six spheres themselves (Eq. 5).
 GrainTemplate make_globular(double xi, double d_env);
 GrainTemplate make_sphere(double d_env);

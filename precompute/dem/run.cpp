@@ -86,6 +86,7 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
     << c.omega_m[4] << ", " << c.omega_m[5] << "],\n";
   o << "  \"chi\": " << r.chi << ",\n  \"psi\": " << r.psi << ",\n  \"d_env_m\": " << r.d_env << ",\n  \"v_env_m3\": " << r.v_env
     << ",\n  \"n_contact_spheres\": " << r.n_spheres << ",\n";
+  if (c.shape == "dendrite") o << "  \"sphere_inset\": " << r.sphere_inset << ",\n";
   o << "  \"bed_height_m\": " << r.bed_height << ",\n";
   if (has_liquid(c)) {
     // The case in physical units and by its groups (St by Eq. 9 on the case's own grain and fluid).
@@ -188,7 +189,10 @@ bool region_settled(const System& sys, double z_stop) {
 
 GrainTemplate make_template(const Case& c) {
   const double d = c.d_env_m;
-  if (c.shape == "dendrite") return make_dendrite(c.theta_deg * std::numbers::pi / 180, d, c.n_spheres, c.sphere_inset);
+  if (c.shape == "dendrite") {
+    const double theta = c.theta_deg * std::numbers::pi / 180;
+    return make_dendrite(theta, d, c.n_spheres, c.sphere_inset_volume ? matched_dendrite_inset(theta, c.n_spheres) : c.sphere_inset);
+  }
   if (c.shape == "globular") return make_globular(c.xi, d);
   if (c.shape == "sphere") return make_sphere(d);
   if (c.shape == "spheroid") return make_spheroid(c.aspect, d, c.n_spheres);
@@ -333,6 +337,7 @@ RunResult run_case(const Case& c, bool quiet) {
   r.d_env = t.d_env;
   r.v_env = t.volume;
   r.n_spheres = static_cast<int>(t.spheres.size());
+  r.sphere_inset = t.sphere_inset;
   r.steps = sys.stats().steps;
   r.sim_time = sys.stats().time;
   r.wall_time = seconds_since(t0);

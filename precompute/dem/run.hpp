@@ -19,6 +19,7 @@ struct RunResult {
   std::vector<ProfilePoint> profile;
   double chi = 0, psi = 0, d_env = 0, v_env = 0;
   int n_spheres = 0;
+  double sphere_inset = 1;  // dendrites: the inset in use (resolved for sphere_inset = volume)
   long long steps = 0;
   double sim_time = 0, wall_time = 0, dt = 0, max_overlap_frac = 0, max_unbalanced = 0,
          mean_unbalanced = 0;

@@ -139,6 +139,32 @@ TEST(ContactGeometryTest, GrownVolumeOfTheRhombicDodecahedronIsSteiners) {
   }
 }
 
+// The volume behind a clump's contact surface: below the envelope's for inscribed spheres (the
+// shell between them is lost), above it for surface-centred ones (though below the envelope
+// grown by a radius: the bumps leave dimples), falling with the inset in between; the matched
+// inset (sphere_inset = volume) brings it to the envelope's.
+TEST(ContactGeometryTest, ContactVolumeFallsWithTheInsetAndCanBeMatched) {
+  const double theta = kPi / 4;
+  const auto t = make_dendrite(theta, 1.0, 300, 0.0);
+  const double r = t.spheres[0].radius;  // d_env = 1
+  double prev = 1e9;
+  for (const double inset : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    const auto v = dendrite_contact_volume(theta, 300, inset, 100);
+    EXPECT_LT(v.ratio, prev) << inset;
+    EXPECT_LT(v.se, 0.003);
+    prev = v.ratio;
+    if (inset == 0) {
+      EXPECT_GT(v.ratio, 1.05);
+      EXPECT_LT(v.ratio, dendrite_grown_volume(theta, r, 400000).ratio);
+    }
+    if (inset == 1) EXPECT_LT(v.ratio, 0.9);
+  }
+  const double matched = matched_dendrite_inset(theta, 300, 80);
+  EXPECT_GT(matched, 0.25);
+  EXPECT_LT(matched, 0.75);
+  EXPECT_NEAR(dendrite_contact_volume(theta, 300, matched).ratio, 1.0, 0.01);
+}
+
 TEST(ConservationTest, MomentumWithoutWallsAndGravity) {
   for (const char* shape : {"sphere", "dendrite"}) {
     Case c = free_space(40);

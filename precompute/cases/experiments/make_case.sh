@@ -11,7 +11,12 @@
 # impact speed v (v_sed of Eq. A1, `grainpack table-ii`, or 3.13 m/s after the 0.5 m fall in
 # air) stays that of kn = 3e4 N/m (spheres) or 4e5 N/m (dendrites: tip contacts, small
 # spheres) at 3.13 m/s, i.e. kn = k_air (v / 3.13)^2; it sets kn in air and for dendrites in water.
+# From the environment: N_SPHERES (dendrite contact spheres, default 527) and SPHERE_INSET
+# (default 1, inscribed; volume: docs/validation.md §10), and the speed levers of
+# docs/benchmarks.md §7, STATIC_STIFFNESS (kn d / W', default 5000) and DT_FRACTION (time step
+# over the shortest contact time, default gp_dem's 0.05).
 set -eu
+static=${STATIC_STIFFNESS:-5000}
 shape=$1 fluid=$2 mu=$3 edry=$4 seed=$5
 # Omega: 2 to 5 d above the floor for the spheres (bed ~7 d); 1.5 to 3.5 d for the 500 dendrites,
 # whose bed is 4.5 d tall at g = 0.55 (the densest, in air).
@@ -19,7 +24,9 @@ case $shape in
   sphere) d=5.92e-3 rho=1391; n=${6:-800}; omega="2.5 7.5 2.5 7.5 2 5"; grain="shape = sphere" ;;
   dendrite45) d=7.70e-3 rho=1484; n=${6:-500}; omega="2.5 7.5 2.5 7.5 1.5 3.5"; grain="shape = dendrite
 theta_deg = 45
-n_spheres = 527" ;;
+n_spheres = ${N_SPHERES:-527}"
+    [ -n "${SPHERE_INSET:-}" ] && grain="$grain
+sphere_inset = $SPHERE_INSET" ;;
   *) echo "unknown shape $shape" >&2; exit 2 ;;
 esac
 # fluid: kn (N/m) and sleep / wake speeds (m/s), ~1 % and 5 % of the impact speed scale
@@ -33,10 +40,10 @@ release_drop_m = 0.5" ;;
 esac
 [ "$shape" = dendrite45 ] && fill_phi=$(echo "$fill_phi" | awk '{print ($1 > 0.12 ? 0.12 : $1)}')
 v=$vs; [ "$shape" = dendrite45 ] && v=$vd
-awk -v v=$v -v d=$d -v rho=$rho -v rf=$rf -v n=$n -v fill_phi=$fill_phi -v fluid=$fluid -v shape=$shape 'BEGIN {
+awk -v static=$static -v v=$v -v d=$d -v rho=$rho -v rf=$rf -v n=$n -v fill_phi=$fill_phi -v fluid=$fluid -v shape=$shape 'BEGIN {
   pi = 3.141592653589793; V = pi / 6 * d^3; L = 10 * d
   W = (rho - rf) * V * 9.81
-  kn = 5000 * W / d
+  kn = static * W / d
   k_dyn = ((shape == "sphere") ? 3e4 : 4e5) * (v / 3.13)^2
   if (k_dyn > kn) kn = k_dyn
   fill = n * V / (fill_phi * L * L)
@@ -59,3 +66,5 @@ max_overlap_fraction = 0.5
 vtk = false
 trace_every_s = $(awk -v t=$tmax 'BEGIN{print t/100}')
 EOT
+[ -n "${DT_FRACTION:-}" ] && echo "dt_fraction = $DT_FRACTION"
+true
