@@ -16,6 +16,7 @@ option(GRAINPACK_BUILD_DEMO "Build the 1D mushy-zone demo solver (needs SUNDIALS
 option(GRAINPACK_BUILD_TESTS "Build the tests (needs GoogleTest)" ON)
 option(GRAINPACK_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, GSL)" ON)
 option(GRAINPACK_BUILD_FORTRAN "Build the Fortran module" ON)
+option(GRAINPACK_CPU_DISPATCH "Clone the lookup loop for AVX2 and pick one at load (off for ThreadSanitizer, whose runtime is not up when the clone resolver runs)" ON)
 set(GRAINPACK_DEFAULT_TABLE "${PROJECT_SOURCE_DIR}/tables/eq11_correlation.v1.csv"
     CACHE FILEPATH "Table compiled into the library as the default")
 

@@ -77,8 +77,11 @@ GP_LANE void interpolate_points(const LookupPlan& p, const double* chi, const do
     L::store(dg_dchi, select((c_in >= p.chi_lo) & (c_in <= p.chi_hi), e.dg_dchi, zero));
     if constexpr (kSt) {
       constexpr double kInvLn10 = 0.43429448190325182765;
-      const V s_in = L::load(st);
-      L::store(dg_dst, select((s_in >= p.st_lo) & (s_in <= p.st_hi), e.dg_dlst * kInvLn10 / s_in, zero));
+      const V s_in = L::load(st), one = zero + 1.0;
+      // Out of range the partial is 0; divide by 1 there, so that a subnormal St (whose
+      // reciprocal overflows) raises no FE_OVERFLOW in the discarded lanes.
+      const auto in = (s_in >= p.st_lo) & (s_in <= p.st_hi);
+      L::store(dg_dst, select(in, e.dg_dlst * kInvLn10 / select(in, s_in, one), zero));
     } else {
       L::store(dg_dst, zero);
     }
@@ -114,7 +117,7 @@ GP_LANE void loop(const LookupPlan& p, std::size_t n, const double* chi, const d
                                      dg_dst ? dg_dst + n4 : nullptr);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(GRAINPACK_NO_CPU_DISPATCH)
 #define GRAINPACK_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define GRAINPACK_CLONES

@@ -78,6 +78,16 @@ std::string TableData::provenance() const {
 TableData parse_table(std::string_view text, const std::string& name) {
   TableData t;
   if (text.empty()) fail(name, 1, "empty file");
+  // Binary or foreign data is named as such first, not by whatever defect comes to light next.
+  constexpr std::string_view magic = "# grainpack-table v";
+  if (text.substr(0, magic.size()) != magic)
+    fail(name, 1, "not a grainpack table (first line must be '# grainpack-table v1')");
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
+    const std::size_t bol = text.rfind('\n', nul);
+    const std::size_t col = bol == std::string_view::npos ? nul + 1 : nul - bol;
+    fail(name, line, "NUL byte at column " + std::to_string(col) + ": not a text table (binary or corrupt file)");
+  }
   if (text.back() != '\n')
     fail(name, 1 + static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')),
          "file does not end with a newline (truncated?)");
@@ -92,9 +102,6 @@ TableData parse_table(std::string_view text, const std::string& name) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line_no == 1) {
-      constexpr std::string_view magic = "# grainpack-table v";
-      if (line.substr(0, magic.size()) != magic)
-        fail(name, 1, "not a grainpack table (first line must be '# grainpack-table v1')");
       std::string_view vs = line.substr(magic.size());
       int version = 0;
       const auto [p, ec] = std::from_chars(vs.data(), vs.data() + vs.size(), version);

@@ -174,7 +174,7 @@ TEST_P(TableHandleTest, NoFloatingPointExceptionOnAnyInput) {
 TEST_P(TableHandleTest, NoFloatingPointExceptionInBatches) {
   std::vector<double> chi, st;
   for (double c : {0.5, 0.5000001, 0.77, 0.9999999, 1.0, 0.3})
-    for (double s : {1e-3, 1.0000001e-3, 0.3, 9.999999, 10.0, 1e-6, 1e4}) {
+    for (double s : {1e-3, 1.0000001e-3, 0.3, 9.999999, 10.0, 1e-6, 1e4, 4.9e-324, 1e-310, 0.0, 1e308}) {
       chi.push_back(c);
       st.push_back(s);
     }
@@ -185,6 +185,20 @@ TEST_P(TableHandleTest, NoFloatingPointExceptionInBatches) {
   gp_packing_fraction(clamp_, chi.size(), chi.data(), st.data(), g.data(), nullptr, nullptr);
   fedisableexcept(FE_ALL_EXCEPT);
   for (double v : g) EXPECT_TRUE(std::isfinite(v));
+}
+
+// A subnormal St lies below the axis: its partial is 0, and the reciprocal 1/St that the vector
+// lanes used to compute and discard raised FE_OVERFLOW (flags checked, not traps: a trap fired
+// only on some builds).
+TEST_P(TableHandleTest, SubnormalStInABatchWithPartialsRaisesNoOverflow) {
+  const double chi[8] = {0.6, 0.6, 0.6, 0.6, 0.7, 0.7, 0.7, 0.7};
+  const double st[8] = {4.9e-324, 4.9e-324, 1e-310, 0.3, 4.9e-324, 1e-320, 1e-300, 5e-324};
+  double g[8], d1[8], d2[8];
+  feclearexcept(FE_ALL_EXCEPT);
+  EXPECT_EQ(gp_packing_fraction(clamp_, 8, chi, st, g, d1, d2), GP_WARN_CLAMPED);
+  EXPECT_FALSE(fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO));
+  EXPECT_EQ(d2[0], 0.0);
+  EXPECT_GT(std::abs(d2[3]), 0.0);
 }
 
 TEST_P(TableHandleTest, StdAndRunsComeFromTheTable) {

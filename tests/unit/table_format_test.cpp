@@ -61,6 +61,16 @@ TEST(TableReaderTest, RejectsNewerVersion) {
   expect_rejected("hello\n", 1, "not a grainpack table");
 }
 
+// Binary data was reported as "file does not end with a newline"; a NUL in a field cut the
+// message short.
+TEST(TableReaderTest, NamesBinaryDataAsSuch) {
+  expect_rejected(std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), 1, "not a grainpack table");
+  expect_rejected(std::string("\x1f\x8b\x08\0garbage", 12), 1, "not a grainpack table");
+  std::string nul = replace(kGood, "0.32,0.01", "0.32,0.0");
+  nul.insert(nul.find("0.32,0.0") + 8, 1, '\0');
+  expect_rejected(nul, 6, "NUL byte at column 15");
+}
+
 TEST(TableReaderTest, RejectsNonFiniteAndOutOfRangeValues) {
   expect_rejected(replace(kGood, "0.32,0.01", "nan,0.01"), 6, "non-finite");
   expect_rejected(replace(kGood, "0.32,0.01", "inf,0.01"), 6, "non-finite");
