@@ -15,18 +15,23 @@ target_include_directories(grainpack_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CM
 target_link_libraries(grainpack_dem PUBLIC grainpack_core Eigen3::Eigen OpenMP::OpenMP_CXX VORO::voro++)
 target_compile_options(grainpack_dem PRIVATE -Wall -Wextra)
 
+# The code version every result records: git describe at build time (not configure time).
+add_custom_target(grainpack_git_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/git_version.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_version.h
+  COMMENT "Recording the git version")
+add_dependencies(grainpack_dem grainpack_git_version)
+target_include_directories(grainpack_dem PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
 add_executable(gp_dem gp_dem.cpp)
 target_link_libraries(gp_dem PRIVATE grainpack_dem)
 
 # The sweep driver: MPI when available (one job per rank in turn), serial otherwise.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE git_sha OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT git_sha)
-  set(git_sha unknown)
-endif()
 add_executable(gp_sweep sweep.cpp)
 target_link_libraries(gp_sweep PRIVATE grainpack_dem)
-target_compile_definitions(gp_sweep PRIVATE GRAINPACK_GIT_SHA="${git_sha}")
+target_include_directories(gp_sweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(gp_sweep grainpack_git_version)
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
   target_link_libraries(gp_sweep PRIVATE MPI::MPI_CXX)

@@ -19,6 +19,7 @@
 #include <mpi.h>
 #endif
 
+#include "git_version.h"
 #include "dem/case_file.hpp"
 #include "dem/run.hpp"
 #include "grainpack/version.h"
@@ -219,7 +220,7 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
             {"shapes", shapes},
             {"seeds", "1.." + std::to_string(s.replicas)},
             {"dem_base_case", base},
-            {"producer", std::string("gp_sweep, libgrainpack ") + GP_VERSION_STRING + " git " + GRAINPACK_GIT_SHA},
+            {"producer", std::string("gp_sweep, libgrainpack ") + GP_VERSION_STRING + " git " + GRAINPACK_GIT_DESCRIBE},
             {"command", command},
             {"date", date}};
   if (ns == 1) t.meta.push_back({"st_dependence", "one St node: the table is flat in St over log10_st_extent (the paper: weak St dependence at low St)"});

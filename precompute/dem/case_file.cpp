@@ -3,6 +3,7 @@
 #include "case_file.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -82,16 +83,23 @@ bool boolean(const Ctx& c) {
 
 }  // namespace
 
-Case parse_case(const std::string& text, const std::string& name) {
-  Case cs;
-  using Setter = std::function<void(const Ctx&)>;
-  const std::map<std::string, Setter> keys = {
+using Setter = std::function<void(const Ctx&)>;
+
+namespace {
+
+// The case file's keys and what each sets in cs.
+std::map<std::string, Setter> setters(Case& cs) {
+  return {
       {"shape", [&](const Ctx& c) {
          static const std::set<std::string> ok = {"dendrite", "globular", "sphere", "spheroid", "file"};
          if (!ok.count(c.value)) c.fail("unknown shape (dendrite, globular, sphere, spheroid, file)");
          cs.shape = c.value; }},
-      {"theta_deg", [&](const Ctx& c) { cs.theta_deg = positive(c); if (cs.theta_deg >= 180) c.fail("must be < 180"); }},
-      {"n_spheres", [&](const Ctx& c) { cs.n_spheres = integer(c, 1); }},
+      {"theta_deg", [&](const Ctx& c) {
+         cs.theta_deg = positive(c);
+         if (cs.theta_deg >= 180) c.fail("must be < 180");
+         if (cs.theta_deg < kMinThetaDeg) c.fail("must be >= 10 (narrower arms outgrow the clump's spheres; placement would take hours)");
+       }},
+      {"n_spheres", [&](const Ctx& c) { cs.n_spheres = integer(c, 1); if (cs.n_spheres > 4095) c.fail("must be <= 4095 (contact records key spheres in 12 bits)"); }},
       {"sphere_inset", [&](const Ctx& c) {
          cs.sphere_inset_volume = c.value == "volume";  // solved for at set-up (make_template)
          if (cs.sphere_inset_volume) return;
@@ -103,7 +111,7 @@ Case parse_case(const std::string& text, const std::string& name) {
       {"sphere_file", [&](const Ctx& c) { cs.sphere_file = c.value; }},
       {"d_env_m", [&](const Ctx& c) { cs.d_env_m = positive(c); }},
       {"density_kg_m3", [&](const Ctx& c) { cs.density_kg_m3 = positive(c); }},
-      {"n_grains", [&](const Ctx& c) { cs.n_grains = integer(c, 1); }},
+      {"n_grains", [&](const Ctx& c) { cs.n_grains = integer(c, 1); if (cs.n_grains > kMaxGrains) c.fail("must be <= " + std::to_string(kMaxGrains) + " (contact records key grains in 20 bits)"); }},
       {"domain_m", [&](const Ctx& c) { cs.domain_m = numbers<3>(c); for (double v : cs.domain_m) if (!(v > 0)) c.fail("sizes must be > 0"); }},
       {"seed", [&](const Ctx& c) { cs.seed = static_cast<std::uint64_t>(integer(c, 0)); }},
       {"fill_height_m", [&](const Ctx& c) { cs.fill_height_m = nonneg(c); }},
@@ -161,6 +169,20 @@ Case parse_case(const std::string& text, const std::string& name) {
          cs.release = c.value; }},
       {"release_drop_m", [&](const Ctx& c) { cs.release_drop_m = positive(c); }},
   };
+}
+
+}  // namespace
+
+std::vector<std::string> case_file_keys() {
+  Case c;
+  std::vector<std::string> out;
+  for (const auto& [k, v] : setters(c)) out.push_back(k);
+  return out;
+}
+
+Case parse_case(const std::string& text, const std::string& name) {
+  Case cs;
+  const std::map<std::string, Setter> keys = setters(cs);
   std::istringstream in(text);
   std::string raw;
   std::set<std::string> seen;
@@ -168,6 +190,7 @@ Case parse_case(const std::string& text, const std::string& name) {
   int line = 0;
   while (std::getline(in, raw)) {
     ++line;
+    if (line == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // a UTF-8 byte-order mark is not a key
     const auto hash = raw.find('#');
     const std::string body = trim(hash == std::string::npos ? raw : raw.substr(0, hash));
     if (body.empty()) continue;
@@ -186,8 +209,24 @@ Case parse_case(const std::string& text, const std::string& name) {
     it->second(c);
     cs.echo.emplace_back(c.key, c.value);
   }
+  // Required: what the case is about has no sensible default.
+  {
+    std::vector<std::string> required = {"shape", "n_grains", "domain_m"};
+    if (cs.shape == "dendrite") required.push_back("theta_deg");
+    if (cs.shape == "globular") required.push_back("xi");
+    if (cs.shape == "spheroid") required.push_back("aspect");
+    if (cs.shape == "file") required.push_back("sphere_file");
+    std::string missing;
+    for (const auto& k : required)
+      if (!seen.count(k)) missing += (missing.empty() ? "" : ", ") + k;
+    if (!missing.empty())
+      throw std::runtime_error(name + ": missing required key(s): " + missing + " (docs/dem_case_format.md)");
+  }
   Ctx whole{name, line, "shape", cs.shape};
-  if (cs.shape == "file" && cs.sphere_file.empty()) whole.fail("shape = file needs sphere_file");
+  if (cs.shape == "dendrite" && cs.n_spheres < 6) {
+    Ctx w{name, key_line.count("n_spheres") ? key_line["n_spheres"] : line, "n_spheres", std::to_string(cs.n_spheres)};
+    w.fail("a dendrite needs at least 6 contact spheres (one per arm)");
+  }
   for (const auto& [k, v] : cs.echo)
     if (k == "sphere_inset" && cs.shape != "dendrite") {
       Ctx w{name, key_line[k], k, v};
@@ -266,18 +305,72 @@ Case read_case(const std::string& path) {
 
 bool has_liquid(const Case& c) { return c.fluid != "none"; }
 
-std::uint64_t case_hash(const Case& c) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the normalised key = value text
-  for (const auto& [k, v] : c.echo) {
-    // Output-only keys do not change the trajectory, so they do not invalidate a checkpoint.
-    if (k == "output_prefix" || k == "checkpoint_wall_s" || k == "vtk" || k == "progress_wall_s" ||
-        k == "trace_every_s")
-      continue;
-    for (char ch : k + "=" + v + "\n") {
-      h ^= static_cast<unsigned char>(ch);
-      h *= 1099511628211ULL;
-    }
+namespace {
+
+bool output_only(const std::string& k) {
+  // Output-only keys do not change the trajectory, so they do not invalidate a checkpoint.
+  return k == "output_prefix" || k == "checkpoint_wall_s" || k == "vtk" || k == "progress_wall_s" || k == "trace_every_s";
+}
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::uint64_t fnv(std::uint64_t h, const std::string& s) {
+  for (char ch : s) {
+    h ^= static_cast<unsigned char>(ch);
+    h *= 1099511628211ULL;
   }
+  return h;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) {
+  auto b = [](bool v) { return std::string(v ? "true" : "false"); };
+  auto arr = [](const auto& a) {
+    std::string s;
+    for (double v : a) s += (s.empty() ? "" : " ") + fmt(v);
+    return s;
+  };
+  std::vector<std::pair<std::string, std::string>> r = {
+      {"shape", c.shape}, {"theta_deg", fmt(c.theta_deg)}, {"n_spheres", std::to_string(c.n_spheres)},
+      {"sphere_inset", c.sphere_inset_volume ? "volume" : fmt(c.sphere_inset)}, {"xi", fmt(c.xi)}, {"aspect", fmt(c.aspect)},
+      {"sphere_file", c.sphere_file}, {"d_env_m", fmt(c.d_env_m)}, {"density_kg_m3", fmt(c.density_kg_m3)},
+      {"n_grains", std::to_string(c.n_grains)}, {"domain_m", arr(c.domain_m)}, {"seed", std::to_string(c.seed)},
+      {"fill_height_m", fmt(c.fill_height_m)}, {"kn_n_m", fmt(c.kn_n_m)}, {"wall_stiffness_ratio", fmt(c.wall_stiffness_ratio)},
+      {"restitution", fmt(c.restitution)}, {"friction", fmt(c.friction)},
+      {"tangential_stiffness_ratio", fmt(c.tangential_stiffness_ratio)}, {"dashpot_tension", b(c.dashpot_tension)},
+      {"gravity_m_s2", fmt(c.gravity_m_s2)}, {"drag_time_s", fmt(c.drag_time_s)}, {"dt_fraction", fmt(c.dt_fraction)},
+      {"dt_s", fmt(c.dt_s)}, {"max_overlap_fraction", fmt(c.max_overlap_fraction)}, {"list_skin", fmt(c.list_skin)},
+      {"sleep", b(c.sleep)}, {"sleep_speed_m_s", fmt(c.sleep_speed_m_s)}, {"sleep_force_fraction", fmt(c.sleep_force_fraction)},
+      {"sleep_steps", std::to_string(c.sleep_steps)}, {"wake_speed_m_s", fmt(c.wake_speed_m_s)}, {"max_time_s", fmt(c.max_time_s)},
+      {"stop_scope", c.stop_scope}, {"stop_margin_d", fmt(c.stop_margin_d)}, {"omega_m", arr(c.omega_m)},
+      {"profile", b(c.profile)}, {"output_prefix", c.output_prefix}, {"checkpoint_wall_s", fmt(c.checkpoint_wall_s)},
+      {"vtk", b(c.vtk)}, {"progress_wall_s", fmt(c.progress_wall_s)}, {"trace_every_s", fmt(c.trace_every_s)},
+      {"fluid", c.fluid}, {"fluid_density_kg_m3", fmt(c.fluid_density_kg_m3)}, {"fluid_viscosity_pa_s", fmt(c.fluid_viscosity_pa_s)},
+      {"stokes_number", fmt(c.stokes_number)}, {"density_ratio", fmt(c.density_ratio)},
+      {"added_mass_coefficient", fmt(c.added_mass_coefficient)}, {"drag_law", c.drag_law}, {"hindered", b(c.hindered)},
+      {"slab_height_d", fmt(c.slab_height_d)}, {"lubrication", c.lubrication}, {"wall_friction", fmt(c.wall_friction)},
+      {"rolling_friction", fmt(c.rolling_friction)}, {"release", c.release}, {"release_drop_m", fmt(c.release_drop_m)},
+  };
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+std::uint64_t case_hash(const Case& c) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the sorted resolved key = value lines
+  for (const auto& [k, v] : resolved_inputs(c))
+    if (!output_only(k)) h = fnv(h, k + "=" + v + "\n");
+  return h;
+}
+
+std::uint64_t legacy_case_hash(const Case& c) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the key = value text in file order
+  for (const auto& [k, v] : c.echo)
+    if (!output_only(k)) h = fnv(h, k + "=" + v + "\n");
   return h;
 }
 

@@ -91,7 +91,22 @@ bool has_liquid(const Case& c);
 // Parses a case file; errors name the file, line, key and value.
 Case read_case(const std::string& path);
 Case parse_case(const std::string& text, const std::string& name);
+// The keys a case file may hold.
+std::vector<std::string> case_file_keys();
+// Every input of the case as the run uses it (defaults and derived liquid data included), by
+// key, formatted to round-trip; the result file lists them.
+std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c);
+// Hash of the resolved inputs that shape the trajectory (output-only keys left out): the order
+// of the keys in the file and defaults written out do not change it.
 std::uint64_t case_hash(const Case& c);
+// The hash of versions before 0.3 (of the key = value text as written), still accepted when a
+// result or checkpoint written by them is read back.
+std::uint64_t legacy_case_hash(const Case& c);
+// Most grains a case may hold: contact records key grains in 20 bits.
+inline constexpr int kMaxGrains = (1 << 20) - 9;
+// Smallest dendrite apex angle: below it the arms outgrow the clump's sphere budget and the
+// surface lattice (placement time grows as 1/theta^3; 10 deg takes 4 s).
+inline constexpr double kMinThetaDeg = 10;
 
 }  // namespace grainpack::dem
 

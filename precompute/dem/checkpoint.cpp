@@ -14,8 +14,10 @@ namespace {
 
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
-// K2: contact records carry their impact damping ratio (K1: friction springs only; still read).
-constexpr char kMagic[8] = {'G', 'P', 'D', 'E', 'M', 'C', 'K', '2'};
+// K3: the wall time and list builds of the run so far, so that they add up over restarts.
+// K2: contact records carry their impact damping ratio. K1: friction springs only. All read.
+constexpr char kMagic[8] = {'G', 'P', 'D', 'E', 'M', 'C', 'K', '3'};
+constexpr char kMagicV2[8] = {'G', 'P', 'D', 'E', 'M', 'C', 'K', '2'};
 constexpr char kMagicV1[8] = {'G', 'P', 'D', 'E', 'M', 'C', 'K', '1'};
 template <class T>
 void put(std::string& s, const T& v) {
@@ -38,6 +40,8 @@ void System::save(const std::string& path) const {
   put(s, stats_.max_overlap_frac);
   put(s, stats_.wakeups);
   put(s, stats_.contact_evals);
+  put(s, stats_.wall_s);
+  put(s, stats_.list_builds);
   for (const auto& b : bodies_) {
     for (int k = 0; k < 3; ++k) put(s, b.x[k]);
     for (int k = 0; k < 3; ++k) put(s, b.v[k]);
@@ -67,7 +71,8 @@ bool System::is_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[8] = {};
   in.read(head, 8);
-  return in.gcount() == 8 && (std::memcmp(head, kMagic, 8) == 0 || std::memcmp(head, kMagicV1, 8) == 0);
+  return in.gcount() == 8 &&
+         (std::memcmp(head, kMagic, 8) == 0 || std::memcmp(head, kMagicV2, 8) == 0 || std::memcmp(head, kMagicV1, 8) == 0);
 }
 
 void System::load(const std::string& path) {
@@ -75,7 +80,9 @@ void System::load(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open checkpoint");
   const std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const bool v1 = s.size() >= 16 && std::memcmp(s.data(), kMagicV1, 8) == 0;
-  if (s.size() < 16 || (std::memcmp(s.data(), kMagic, 8) != 0 && !v1)) throw std::runtime_error(path + ": not a grainpack DEM checkpoint");
+  const bool v2 = s.size() >= 16 && std::memcmp(s.data(), kMagicV2, 8) == 0;
+  if (s.size() < 16 || (std::memcmp(s.data(), kMagic, 8) != 0 && !v1 && !v2))
+    throw std::runtime_error(path + ": not a grainpack DEM checkpoint");
   std::uint64_t sum = 1469598103934665603ULL;
   for (std::size_t k = 0; k + 8 < s.size() + 0 && k < s.size() - 8; ++k) sum = (sum ^ static_cast<unsigned char>(s[k])) * 1099511628211ULL;
   std::uint64_t stored;
@@ -84,7 +91,9 @@ void System::load(const std::string& path) {
   std::size_t pos = 8;
   std::uint64_t hash, n;
   get(s, pos, hash, path);
-  if (hash != case_hash(case_)) throw std::runtime_error(path + ": checkpoint belongs to a different case");
+  // The hash of the resolved case, or of the case text as versions before 0.3 wrote it.
+  if (hash != case_hash(case_) && hash != legacy_case_hash(case_))
+    throw std::runtime_error(path + ": checkpoint belongs to a different case");
   get(s, pos, n, path);
   if (n != static_cast<std::uint64_t>(case_.n_grains)) throw std::runtime_error(path + ": grain count differs");
   get(s, pos, stats_.steps, path);
@@ -92,6 +101,12 @@ void System::load(const std::string& path) {
   get(s, pos, stats_.max_overlap_frac, path);
   get(s, pos, stats_.wakeups, path);
   get(s, pos, stats_.contact_evals, path);
+  stats_.wall_s = 0;
+  stats_.list_builds = 0;
+  if (!v1 && !v2) {
+    get(s, pos, stats_.wall_s, path);
+    get(s, pos, stats_.list_builds, path);
+  }
   bodies_.assign(n, Body{});
   for (auto& b : bodies_) {
     for (int k = 0; k < 3; ++k) get(s, pos, b.x[k], path);

@@ -48,6 +48,14 @@ void System::initialise() {
   if (top < 2 * Rb)
     throw std::runtime_error("fill_height_m = " + std::to_string(top) + " m is below one grain's bounding diameter (" +
                              std::to_string(2 * Rb) + " m): no grain fits the fill region");
+  // Decide from volumes first (5000 grains that could not fit took 66 s to say so): random
+  // sequential addition jams near 0.38 even for spheres (Talbot, Schaaf and Tarjus, Mol. Phys.
+  // 72, 1397 (1991): 0.3841 in 3D); clumps of other shapes jam lower.
+  const double region = L[0] * L[1] * top, fraction = double(n) * tmpl_.volume / region;
+  if (fraction > 0.38)
+    throw std::runtime_error("n_grains = " + std::to_string(n) + " fill " + std::to_string(fraction) +
+                             " of the fill region (domain_m x fill_height_m): random sequential addition jams below 0.38; "
+                             "raise fill_height_m or domain_m, or lower n_grains");
   // Placed grains in a coarse grid for the overlap test.
   const int gx = std::max(1, int(L[0] / cell_)), gy = std::max(1, int(L[1] / cell_)), gz = std::max(1, int(top / cell_));
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(gx) * gy * gz);

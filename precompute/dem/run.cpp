@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "git_version.h"
 #include "liquid.hpp"
 #include "system.hpp"
 #include "table.hpp"
@@ -79,7 +80,9 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
   std::ostringstream o;
   o.precision(10);
   // v2: the case hash, and the liquid's "liquid" and "groups" objects.
-  o << "{\n  \"format\": \"grainpack-dem-result v2\",\n  \"case_hash\": \"" << case_hash_text(c) << "\",\n  \"status\": \"" << r.status << "\",\n";
+  // v3: resolved_inputs and code_version; the hash is of the resolved inputs.
+  o << "{\n  \"format\": \"grainpack-dem-result v3\",\n  \"case_hash\": \"" << case_hash_text(c) << "\",\n  \"code_version\": \""
+    << json_escape(GRAINPACK_GIT_DESCRIBE) << "\",\n  \"status\": \"" << r.status << "\",\n";
   o << "  \"g_omega\": " << r.omega.g << ",\n  \"g_omega_bootstrap_se\": " << r.omega.g_se << ",\n";
   o << "  \"n_cells_omega\": " << r.omega.n_cells << ",\n";
   o << "  \"omega_m\": [" << c.omega_m[0] << ", " << c.omega_m[1] << ", " << c.omega_m[2] << ", " << c.omega_m[3] << ", "
@@ -114,6 +117,10 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
   o << "],\n  \"inputs\": {";
   for (std::size_t k = 0; k < c.echo.size(); ++k)
     o << (k ? ", " : "") << "\"" << json_escape(c.echo[k].first) << "\": \"" << json_escape(c.echo[k].second) << "\"";
+  o << "},\n  \"resolved_inputs\": {";
+  const auto all = resolved_inputs(c);
+  for (std::size_t k = 0; k < all.size(); ++k)
+    o << (k ? ", " : "") << "\"" << json_escape(all[k].first) << "\": \"" << json_escape(all[k].second) << "\"";
   o << "}\n}\n";
   detail::write_file_atomic(path, o.str());
 }
@@ -228,7 +235,9 @@ RunResult run_case(const Case& c, bool quiet) {
   if (std::filesystem::exists(result_path)) {
     // A result is reused only for the case it was computed for.
     const std::string want = case_hash_text(c), have = result_case_hash(result_path);
-    if (have != want)
+    char legacy[32];
+    std::snprintf(legacy, sizeof legacy, "%016llx", static_cast<unsigned long long>(legacy_case_hash(c)));
+    if (have != want && have != legacy)
       throw std::runtime_error(result_path + ": result of " +
                                (have.empty() ? std::string("an older gp_dem without a case hash") : "another case (hash " + have + ")") +
                                ", not of this case (hash " + want + "): delete it to rerun");
@@ -249,6 +258,7 @@ RunResult run_case(const Case& c, bool quiet) {
     sys.initialise();
   }
   const double weight = sys.buoyant_weight();
+  const double wall_before = sys.stats().wall_s;  // of the processes before this one (resumed)
   Trace trace(c, sys, r.resumed);
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
   const double v_sed = has_liquid(c) ? case_groups(c).v_sed : 0;  // for the time-left bound
@@ -291,6 +301,7 @@ RunResult run_case(const Case& c, bool quiet) {
     sys.step();
     trace.maybe_write(sys);
     if (seconds_since(last_ckpt) > c.checkpoint_wall_s) {
+      sys.set_wall_time(wall_before + seconds_since(t0));
       sys.save(ckpt);
       last_ckpt = Clock::now();
     }
@@ -340,18 +351,19 @@ RunResult run_case(const Case& c, bool quiet) {
   r.sphere_inset = t.sphere_inset;
   r.steps = sys.stats().steps;
   r.sim_time = sys.stats().time;
-  r.wall_time = seconds_since(t0);
+  r.wall_time = wall_before + seconds_since(t0);
   r.dt = sys.dt();
   r.max_overlap_frac = sys.stats().max_overlap_frac;
   r.max_unbalanced = fmax;
   r.mean_unbalanced = fsum / n;
   r.wakeups = sys.stats().wakeups;
-  r.list_builds = sys.stats().list_builds;  // since this process started (not kept across restarts)
+  r.list_builds = sys.stats().list_builds;
   r.contact_evals = sys.stats().contact_evals;
   r.bed_height = zmax;
   r.awake_at_stop = sys.n_awake();
   if (c.vtk) write_vtk(sys, c.output_prefix);
   // The final state, for measuring other regions later (gp_dem measure CASE PREFIX.final.ckpt).
+  sys.set_wall_time(r.wall_time);
   sys.save(c.output_prefix + ".final.ckpt");
   if (r.omega.n_cells == 0) {
     std::filesystem::remove(ckpt);

@@ -34,7 +34,8 @@ struct Stats {
   double max_overlap_frac = 0;  // largest overlap / sphere radius seen
   std::int64_t wakeups = 0;
   std::int64_t contact_evals = 0;  // sphere-pair contact tests that found an overlap
-  std::int64_t list_builds = 0;    // global neighbour-list rebuilds (not saved: derived state)
+  std::int64_t list_builds = 0;    // global neighbour-list rebuilds, over restarts
+  double wall_s = 0;               // wall time of the run up to the last save, over restarts
 };
 
 class System {
@@ -64,6 +65,8 @@ class System {
   std::vector<Body>& bodies() { return bodies_; }
   const std::vector<Body>& bodies() const { return bodies_; }
   const Stats& stats() const { return stats_; }
+  // The run's wall time so far (this process and those before it), recorded by save().
+  void set_wall_time(double s) { stats_.wall_s = s; }
   int n_awake() const;
   // Grains within the neighbour-list reach of grain g (valid after unbalanced_forces()).
   const std::vector<int>& neighbours(std::size_t g) const { return lists_[g].b; }

@@ -3,8 +3,10 @@
 // conservation, set-up, tessellation, restart, sleeping and the stop rules.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <numbers>
 #include <random>
 
@@ -157,7 +159,9 @@ TEST(ContactGeometryTest, ContactVolumeFallsWithTheInsetAndCanBeMatched) {
       EXPECT_GT(v.ratio, 1.05);
       EXPECT_LT(v.ratio, dendrite_grown_volume(theta, r, 400000).ratio);
     }
-    if (inset == 1) EXPECT_LT(v.ratio, 0.9);
+    if (inset == 1) {
+      EXPECT_LT(v.ratio, 0.9);
+    }
   }
   const double matched = matched_dendrite_inset(theta, 300, 80);
   EXPECT_GT(matched, 0.25);
@@ -285,12 +289,17 @@ TEST(RestartTest, ResumedRunEqualsUninterruptedRun) {
     a.initialise();
     for (int k = 0; k < 8000; ++k) a.step();  // grains in contact by then
     const std::string ck = (std::filesystem::temp_directory_path() / "grainpack_restart.ckpt").string();
+    a.set_wall_time(12.5);
+    const auto builds = a.stats().list_builds;
     a.save(ck);
     if (mu == 0) frictionless_size = std::filesystem::file_size(ck);
     else EXPECT_GT(std::filesystem::file_size(ck), frictionless_size + 8 + 32) << "no spring in the checkpoint";
     for (int k = 0; k < 3000; ++k) a.step();
     System b(c, make_template(c));
     b.load(ck);
+    // Wall time and list builds carry over, so that a resumed run's totals add up.
+    EXPECT_EQ(b.stats().wall_s, 12.5);
+    EXPECT_EQ(b.stats().list_builds, builds);
     for (int k = 0; k < 3000; ++k) b.step();
     expect_same_grains(a, b);
     EXPECT_EQ(a.stats().steps, b.stats().steps);
@@ -417,6 +426,7 @@ TEST(ResultTest, ChangedCaseAndEmptyOmegaAreErrors) {
   EXPECT_GT(first.omega.n_cells, 0);
   EXPECT_NEAR(run_case(c, true).omega.g, first.omega.g, 1e-9);  // the same case: read back (10 digits)
   Case changed = c;
+  changed.seed = 2;
   changed.echo = {{"shape", "sphere"}, {"n_grains", "20"}, {"seed", "2"}};
   EXPECT_THROW(run_case(changed, true), std::runtime_error);
   Case empty = c;
@@ -452,17 +462,37 @@ TEST(SetupTest, StepAndFillErrorsNameTheirKey) {
   EXPECT_NE(error_of(c).find("fill_height_m"), std::string::npos) << error_of(c);
   c.fill_height_m = 0;
   EXPECT_EQ(error_of(c), "");
+  // Too many grains for the fill region: refused from the volumes at once, not after minutes of
+  // failed placements.
+  c.n_grains = 5000;
+  c.fill_height_m = 0.05;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NE(error_of(c).find("jams below 0.38"), std::string::npos) << error_of(c);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+}
+
+// The text with the required keys it lacks appended (so that line numbers stay).
+std::string complete(std::string text) {
+  auto has = [&](const std::string& k) { return text.rfind(k + " =", 0) == 0 || text.find("\n" + k + " =") != std::string::npos; };
+  if (!has("shape")) text += "shape = sphere\n";
+  if (!has("n_grains")) text += "n_grains = 5\n";
+  if (!has("domain_m")) text += "domain_m = 0.1 0.1 0.1\n";
+  if (text.find("shape = globular") != std::string::npos && !has("xi")) text += "xi = 1\n";
+  if (text.find("shape = dendrite") != std::string::npos && !has("theta_deg")) text += "theta_deg = 45\n";
+  return text;
+}
+
+std::string case_error(const std::string& text) {
+  try {
+    parse_case(text, "c.case");
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "accepted";
 }
 
 TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
-  auto msg = [](const std::string& text) {
-    try {
-      parse_case(text, "c.case");
-    } catch (const std::exception& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
+  auto msg = [](const std::string& text) { return case_error(complete(text)); };
   EXPECT_NE(msg("shape = cube\n").find("c.case:1: shape = 'cube': unknown shape"), std::string::npos);
   EXPECT_NE(msg("n_grains = 10\nkn_n_m = -5\n").find("c.case:2: kn_n_m = '-5': must be > 0"), std::string::npos);
   EXPECT_NE(msg("colour = red\n").find("unknown key"), std::string::npos);
@@ -475,6 +505,40 @@ TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
   EXPECT_NE(msg("stop_scope = bed\n").find("stop_scope = 'bed': must be all or omega"), std::string::npos);
   EXPECT_NE(msg("stop_scope = omega\nsleep = false\n").find("c.case:1: stop_scope = 'omega': needs sleep = true"), std::string::npos);
   EXPECT_EQ(msg("shape = sphere # comment\n\nn_grains = 5\n"), "accepted");
+  // Found as a new user would (the issue "Hardening"): each names its key and the reason.
+  EXPECT_NE(msg("shape = dendrite\nn_spheres = 1\n").find("c.case:2: n_spheres = '1': a dendrite needs at least 6"), std::string::npos)
+      << msg("shape = dendrite\nn_spheres = 1\n");
+  EXPECT_NE(msg("n_grains = 100000000\n").find("n_grains = '100000000': must be <= 1048567"), std::string::npos);
+  EXPECT_NE(msg("shape = dendrite\ntheta_deg = 5\n").find("theta_deg = '5': must be >= 10"), std::string::npos);
+  EXPECT_EQ(case_error("\xEF\xBB\xBF" + complete("shape = sphere\n")), "accepted");  // a byte-order mark is not part of a key
+}
+
+TEST(CaseFileTest, RequiredKeysAreRequired) {
+  EXPECT_NE(case_error("").find("missing required key(s): shape, n_grains, domain_m"), std::string::npos) << case_error("");
+  EXPECT_NE(case_error("shape = dendrite\nn_grains = 5\ndomain_m = 1 1 1\n").find("theta_deg"), std::string::npos);
+  EXPECT_NE(case_error("shape = globular\nn_grains = 5\ndomain_m = 1 1 1\n").find("xi"), std::string::npos);
+}
+
+// The hash is of the resolved case: the order of the keys and defaults written out do not change
+// it (reordering used to invalidate a checkpoint), a changed value does; every key is in it.
+TEST(CaseFileTest, HashIsOfTheResolvedCase) {
+  const std::string a = "shape = dendrite\ntheta_deg = 60\nn_grains = 30\ndomain_m = 0.05 0.05 0.1\nfriction = 0.2\n";
+  const std::string reordered = "friction = 0.2\ndomain_m = 0.05 0.05 0.1\nn_grains = 30\ntheta_deg = 60\nshape = dendrite\n";
+  const std::string defaults = a + "seed = 1\nkn_n_m = 2000\nsleep = true\n";
+  const std::uint64_t h = case_hash(parse_case(a, "a"));
+  EXPECT_EQ(case_hash(parse_case(reordered, "b")), h);
+  EXPECT_EQ(case_hash(parse_case(defaults, "c")), h);
+  EXPECT_NE(case_hash(parse_case(a + "seed = 2\n", "d")), h);
+  EXPECT_NE(case_hash(parse_case(a + "output_prefix = x\n", "e")), h - 1);  // output keys: any value
+  EXPECT_EQ(case_hash(parse_case(a + "output_prefix = x\nvtk = false\n", "e")), h);
+  // Every key of the file format is among the resolved inputs (omega_d is read into omega_m).
+  std::set<std::string> resolved;
+  for (const auto& [k, v] : resolved_inputs(parse_case(a, "a"))) resolved.insert(k);
+  for (const auto& k : case_file_keys())
+    if (k != "omega_d") {
+      EXPECT_TRUE(resolved.count(k)) << k << " is not hashed";
+    }
+  EXPECT_EQ(resolved.size() + 1, case_file_keys().size());
 }
 
 TEST(BlowUpTest, HugeOverlapStopsWithADiagnostic) {

@@ -198,12 +198,12 @@ TEST(GroupsTest, ViscosityForAStokesNumberRoundTrips) {
 
 TEST(GroupsTest, CaseByGroupsEqualsCaseInPhysicalUnits) {
   // Glycerol spheres given by Table III, then by their groups: the same fluid comes back.
-  const Case phys = parse_case("shape = sphere\nd_env_m = 5.92e-3\ndensity_kg_m3 = 1391\nfluid = glycerol\n", "p.case");
+  const Case phys = parse_case("shape = sphere\nn_grains = 10\ndomain_m = 0.1 0.1 0.1\nd_env_m = 5.92e-3\ndensity_kg_m3 = 1391\nfluid = glycerol\n", "p.case");
   const Groups gp = case_groups(phys);
   char groups[160];
   std::snprintf(groups, sizeof groups, "stokes_number = %.17g\ndensity_ratio = %.17g\n", gp.stokes, gp.density_ratio);
   const Case grp =
-      parse_case(std::string("shape = sphere\nd_env_m = 5.92e-3\ndensity_kg_m3 = 1391\nfluid = groups\n") + groups, "g.case");
+      parse_case(std::string("shape = sphere\nn_grains = 10\ndomain_m = 0.1 0.1 0.1\nd_env_m = 5.92e-3\ndensity_kg_m3 = 1391\nfluid = groups\n") + groups, "g.case");
   EXPECT_NEAR(grp.fluid_viscosity_pa_s / 1.180, 1.0, 1e-5);
   EXPECT_NEAR(grp.fluid_density_kg_m3 / 1262, 1.0, 1e-5);
 }
@@ -211,7 +211,7 @@ TEST(GroupsTest, CaseByGroupsEqualsCaseInPhysicalUnits) {
 TEST(GroupsTest, LiquidKeysAreCheckedAgainstTheFluid) {
   auto error_of = [](const std::string& text) {
     try {
-      parse_case(text, "x.case");
+      parse_case(text + "shape = sphere\nn_grains = 10\ndomain_m = 0.1 0.1 0.1\n", "x.case");
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }

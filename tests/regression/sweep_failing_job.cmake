@@ -6,7 +6,7 @@ execute_process(COMMAND ${EXE} run ${WORK}/failing_job.sweep RESULT_VARIABLE rc 
 if(NOT rc EQUAL 3)
   message(FATAL_ERROR "exit status ${rc}, expected 3: ${err}")
 endif()
-string(FIND "${err}" "sphere_100000_tau0_s1: FAILED: random sequential addition" at)
+string(FIND "${err}" "sphere_100000_tau0_s1: FAILED: n_grains = 100000" at)
 if(at EQUAL -1)
   message(FATAL_ERROR "stderr does not name the failed job: ${err}")
 endif()
