@@ -25,7 +25,7 @@ struct Config {
   bool active_range = true;         // work only between the packed bed and the suspension top
   // A cell within this fraction of its g_pack is packed for good (with m > 1 a bed approaches
   // g_pack only as t -> infinity; the flux it then still takes is ~ tolerance^m of the maximum).
-  double packed_tolerance = 1e-3;
+  double packed_tolerance = 1e-6;
   // melt and grains (SI)
   double rho_s = 0, rho_l = 0, nu_l = 0, gravity = 9.81;
   double hindered_exponent = 0;  // u = v_sed (1 - g/g_pack)^m, m >= 1
