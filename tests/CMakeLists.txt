@@ -28,3 +28,8 @@ if(GRAINPACK_BUILD_DEMO)
   grainpack_test(demo_tests demo 1 demo/demo_test.cpp)
   target_link_libraries(demo_tests PRIVATE mushy1d_lib)
 endif()
+if(TARGET grainpack_python)
+  add_test(NAME python.api COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.api PROPERTIES LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg"
+                       TIMEOUT 300)
+endif()

@@ -17,6 +17,12 @@ run(${prefix}/bin/grainpack version)
 if(EXISTS ${prefix}/bin/mushy1d)
   run(${prefix}/bin/mushy1d --help)
 endif()
+# The installed Python package imports from the prefix and finds the library (RPATH).
+if(EXISTS ${prefix}/lib/python3/dist-packages/grainpack AND EXISTS /usr/bin/python3)
+  set(ENV{PYTHONPATH} ${prefix}/lib/python3/dist-packages)
+  run(/usr/bin/python3 -c "import grainpack; t = grainpack.Table.builtin(); assert abs(t.packing_fraction(1.0, 0.01) - 0.616) < 1e-12")
+  unset(ENV{PYTHONPATH})
+endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
     -DWITH_FORTRAN=${WITH_FORTRAN})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)

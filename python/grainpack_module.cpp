@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The grainpack Python module (grainpack._core): the C API of libgrainpack with numpy arrays in
+// and out. Lookups are one C call per batch; library errors become grainpack.Error with the
+// library's own message.
+#include <grainpack/grainpack.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <tuple>
+
+namespace py = pybind11;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+struct Error : std::runtime_error {
+  int status;
+  Error(int s, const std::string& m) : std::runtime_error(m), status(s) {}
+};
+
+void check(gp_status s, const std::string& what) {
+  if (s < 0) throw Error(s, what + ": " + gp_status_string(s));
+}
+
+gp_scheme scheme_of(const std::string& s) {
+  if (s == "monotone") return GP_SCHEME_MONOTONE;
+  if (s == "bilinear") return GP_SCHEME_BILINEAR;
+  throw py::value_error("scheme must be 'monotone' or 'bilinear', not '" + s + "'");
+}
+
+gp_range_policy range_of(const std::string& s) {
+  if (s == "clamp") return GP_RANGE_CLAMP;
+  if (s == "error") return GP_RANGE_ERROR;
+  throw py::value_error("range must be 'clamp' or 'error', not '" + s + "'");
+}
+
+class Table {
+ public:
+  Table(gp_table* t, std::string scheme, std::string range) : t_(t, gp_table_close), scheme_(std::move(scheme)), range_(std::move(range)) {}
+  static Table builtin(const std::string& scheme, const std::string& range) {
+    gp_table* t = nullptr;
+    check(gp_table_open_builtin(scheme_of(scheme), range_of(range), &t), "built-in table");
+    return Table(t, scheme, range);
+  }
+  static Table open(const std::string& path, const std::string& scheme, const std::string& range) {
+    gp_table* t = nullptr;
+    char msg[1024] = {0};
+    const gp_status s = gp_table_open_file(path.c_str(), scheme_of(scheme), range_of(range), &t, msg, sizeof msg);
+    if (s < 0) throw Error(s, msg[0] ? msg : path + ": " + gp_status_string(s));
+    return Table(t, scheme, range);
+  }
+
+  // g (and its partials) at chi, St broadcast against each other; the shape of the broadcast.
+  py::object packing_fraction(const py::object& chi_in, const py::object& st_in, bool derivatives) const {
+    auto np = py::module_::import("numpy");
+    py::tuple b = np.attr("broadcast_arrays")(np.attr("asarray")(chi_in, "float64"), np.attr("asarray")(st_in, "float64"));
+    const Array chi = np.attr("ascontiguousarray")(b[0]), st = np.attr("ascontiguousarray")(b[1]);
+    const py::tuple shape = py::tuple(b[0].attr("shape"));
+    const std::size_t n = static_cast<std::size_t>(chi.size());
+    Array g(static_cast<py::ssize_t>(n)), d1(static_cast<py::ssize_t>(n)), d2(static_cast<py::ssize_t>(n));
+    gp_status s;
+    {
+      py::gil_scoped_release nogil;  // thread-safe on a shared handle
+      s = gp_packing_fraction(t_.get(), n, chi.data(), st.data(), g.mutable_data(), derivatives ? d1.mutable_data() : nullptr,
+                              derivatives ? d2.mutable_data() : nullptr);
+    }
+    if (s < 0 || s == GP_WARN_CLAMPED) {
+      std::size_t bad = n;
+      gp_check_inputs(t_.get(), n, chi.data(), st.data(), &bad);
+      std::ostringstream m;
+      m.precision(17);
+      m << gp_status_string(s);
+      if (bad < n) m << " (first at flat index " << bad << ": chi = " << chi.data()[bad] << ", St = " << st.data()[bad] << ")";
+      if (s < 0) throw Error(s, m.str());
+      py::module_::import("warnings").attr("warn")(m.str(), py::module_::import("grainpack").attr("ClampedWarning"), 2);
+    }
+    // The broadcast shape back, and a plain float for scalar inputs.
+    auto out = [&](Array& a) -> py::object {
+      if (shape.size() == 0) return py::float_(a.at(0));
+      return a.attr("reshape")(shape);
+    };
+    if (!derivatives) return out(g);
+    return py::make_tuple(out(g), out(d1), out(d2));
+  }
+
+  // Replica standard deviation and the smallest replica count at each point.
+  py::tuple std_of(const py::object& chi_in, const py::object& st_in) const {
+    auto np = py::module_::import("numpy");
+    py::tuple b = np.attr("broadcast_arrays")(np.attr("asarray")(chi_in, "float64"), np.attr("asarray")(st_in, "float64"));
+    const Array chi = np.attr("ascontiguousarray")(b[0]), st = np.attr("ascontiguousarray")(b[1]);
+    const py::tuple shape = py::tuple(b[0].attr("shape"));
+    Array sd(chi.size());
+    py::array_t<int> runs(chi.size());
+    for (py::ssize_t k = 0; k < chi.size(); ++k) {
+      int r = 0;
+      check(gp_packing_fraction_std(t_.get(), chi.data()[k], st.data()[k], sd.mutable_data() + k, &r), "replica standard deviation");
+      runs.mutable_data()[k] = r;
+    }
+    return py::make_tuple(sd.attr("reshape")(shape), runs.attr("reshape")(shape));
+  }
+
+  py::dict range() const {
+    double a, b, c, d;
+    check(gp_table_range(t_.get(), &a, &b, &c, &d), "table range");
+    py::dict r;
+    r["chi_min"] = a;
+    r["chi_max"] = b;
+    r["st_min"] = c;
+    r["st_max"] = d;
+    return r;
+  }
+  std::tuple<std::size_t, std::size_t> size() const {
+    std::size_t nc = 0, ns = 0;
+    check(gp_table_size(t_.get(), &nc, &ns), "table size");
+    return {nc, ns};
+  }
+  std::string provenance() const { return gp_table_provenance(t_.get()); }
+  std::string repr() const {
+    const auto [nc, ns] = size();
+    return "<grainpack.Table " + std::to_string(nc) + " chi x " + std::to_string(ns) + " St nodes, scheme=" + scheme_ +
+           ", range=" + range_ + ">";
+  }
+
+ private:
+  std::shared_ptr<gp_table> t_;
+  std::string scheme_, range_;
+};
+
+template <class F>
+py::tuple shape3(F f, double x, const char* what) {
+  double psi, chi, eta;
+  check(f(x, &psi, &chi, &eta), what);
+  return py::make_tuple(psi, chi, eta);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "libgrainpack: packing fraction g(chi, St) of settled equiaxed grains, shape parameters, Stokes numbers";
+  static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Error& e) {
+      // An instance with the library's status code beside the message.
+      py::object cls = py::reinterpret_borrow<py::object>(error.ptr());
+      py::object exc = cls(e.what());
+      exc.attr("status") = e.status;
+      PyErr_SetObject(error.ptr(), exc.ptr());
+    }
+  });
+  m.def("version", [] {
+    int a, b, c;
+    gp_version(&a, &b, &c);
+    return std::to_string(a) + "." + std::to_string(b) + "." + std::to_string(c);
+  });
+  m.def("dendrite_shape", [](double theta_rad) { return shape3(gp_dendrite_shape, theta_rad, "dendrite_shape"); }, py::arg("theta_rad"),
+        "(psi, chi, eta) of the dendrite envelope of apex angle theta_rad, Eqs. (1), (2), (4)");
+  m.def("globular_shape", [](double xi) { return shape3(gp_globular_shape, xi, "globular_shape"); }, py::arg("xi"),
+        "(psi, chi, eta) of the globular envelope, Eq. (5)");
+  m.def("spheroid_shape", [](double aspect) { return shape3(gp_spheroid_shape, aspect, "spheroid_shape"); }, py::arg("aspect"));
+  m.def("dendrite_theta_from_chi", [](double chi) {
+    double t;
+    check(gp_dendrite_theta_from_chi(chi, &t), "dendrite_theta_from_chi");
+    return t;
+  }, py::arg("chi"), "apex angle (rad) of the dendrite whose chi is given");
+  m.def("globular_xi_from_chi", [](double chi) {
+    double x;
+    check(gp_globular_xi_from_chi(chi, &x), "globular_xi_from_chi");
+    return x;
+  }, py::arg("chi"));
+  m.def("stokes_number", [](double rho_s, double d, double v, double mu) {
+    double st;
+    check(gp_stokes_number(rho_s, d, v, mu, &st), "stokes_number");
+    return st;
+  }, py::arg("rho_s_kg_m3"), py::arg("d_m"), py::arg("v_sed_m_s"), py::arg("mu_l_pa_s"), "Eq. (9): St = rho_s d v / (9 mu)");
+  m.def("settling_velocity", [](double rho_s, double rho_f, double mu, double d, double g) {
+    double v, re;
+    check(gp_settling_velocity(rho_s, rho_f, mu, d, g, &v, &re), "settling_velocity");
+    return py::make_tuple(v, re);
+  }, py::arg("rho_s_kg_m3"), py::arg("rho_f_kg_m3"), py::arg("mu_f_pa_s"), py::arg("d_m"), py::arg("g_m_s2") = 9.81,
+        "(v_sed, Re) of Eq. (A1)");
+  m.def("stokes_number_settling", [](double rho_s, double rho_l, double mu, double d, double g) {
+    double st, v;
+    check(gp_stokes_number_settling(rho_s, rho_l, mu, d, g, &st, &v), "stokes_number_settling");
+    return py::make_tuple(st, v);
+  }, py::arg("rho_s_kg_m3"), py::arg("rho_l_kg_m3"), py::arg("mu_l_pa_s"), py::arg("d_m"), py::arg("g_m_s2") = 9.81,
+        "(St, v_sed) of a grain settling in a melt: Appendix A, then Eq. (9)");
+  m.def("free_fall_velocity", [](double g, double h) {
+    double v;
+    check(gp_free_fall_velocity(g, h, &v), "free_fall_velocity");
+    return v;
+  }, py::arg("g_m_s2"), py::arg("h_m"));
+  m.def("drag_coefficient", [](double re) {
+    double cd;
+    check(gp_drag_coefficient(re, &cd), "drag_coefficient");
+    return cd;
+  }, py::arg("re"));
+  m.def("correlation_eq11", [](double chi) {
+    double g, dg;
+    check(gp_correlation_eq11(chi, &g, &dg), "correlation_eq11");
+    return py::make_tuple(g, dg);
+  }, py::arg("chi"), "(g, dg/dchi) of the paper's Eq. (11), a named correlation (no St dependence)");
+  py::class_<Table>(m, "Table", "A packing-fraction table: the built-in one, or a file (docs/table_format.md)")
+      .def(py::init(&Table::open), py::arg("path"), py::arg("scheme") = "monotone", py::arg("range") = "clamp")
+      .def_static("builtin", &Table::builtin, py::arg("scheme") = "monotone", py::arg("range") = "clamp")
+      .def("packing_fraction", &Table::packing_fraction, py::arg("chi"), py::arg("st"), py::arg("derivatives") = false,
+           "g at (chi, St), numpy-broadcast; with derivatives=True, (g, dg/dchi, dg/dSt)")
+      .def("std", &Table::std_of, py::arg("chi"), py::arg("st"), "(replica standard deviation, smallest replica count)")
+      .def_property_readonly("range", &Table::range)
+      .def_property_readonly("size", &Table::size)
+      .def_property_readonly("provenance", &Table::provenance)
+      .def("__repr__", &Table::repr);
+}
