@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "git_version.h"
 #include "liquid.hpp"
 #include "system.hpp"
@@ -21,16 +23,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) continue;
-    o += c;
-  }
-  return o;
-}
 
 void write_vtk(const System& sys, const std::string& prefix) {
   const auto& bodies = sys.bodies();
@@ -77,61 +69,63 @@ std::string case_hash_text(const Case& c) {
 }
 
 void write_result(const Case& c, const RunResult& r, const std::string& path) {
-  std::ostringstream o;
-  o.precision(10);
+  using json = nlohmann::ordered_json;
+  json o;
   // v2: the case hash, and the liquid's "liquid" and "groups" objects.
   // v3: resolved_inputs and code_version; the hash is of the resolved inputs.
-  o << "{\n  \"format\": \"grainpack-dem-result v3\",\n  \"case_hash\": \"" << case_hash_text(c) << "\",\n  \"code_version\": \""
-    << json_escape(GRAINPACK_GIT_DESCRIBE) << "\",\n  \"status\": \"" << r.status << "\",\n";
-  o << "  \"g_omega\": " << r.omega.g << ",\n  \"g_omega_bootstrap_se\": " << r.omega.g_se << ",\n";
-  o << "  \"n_cells_omega\": " << r.omega.n_cells << ",\n";
-  o << "  \"omega_m\": [" << c.omega_m[0] << ", " << c.omega_m[1] << ", " << c.omega_m[2] << ", " << c.omega_m[3] << ", "
-    << c.omega_m[4] << ", " << c.omega_m[5] << "],\n";
-  o << "  \"chi\": " << r.chi << ",\n  \"psi\": " << r.psi << ",\n  \"d_env_m\": " << r.d_env << ",\n  \"v_env_m3\": " << r.v_env
-    << ",\n  \"n_contact_spheres\": " << r.n_spheres << ",\n";
-  if (c.shape == "dendrite") o << "  \"sphere_inset\": " << r.sphere_inset << ",\n";
-  o << "  \"bed_height_m\": " << r.bed_height << ",\n";
+  o["format"] = "grainpack-dem-result v3";
+  o["case_hash"] = case_hash_text(c);
+  o["code_version"] = GRAINPACK_GIT_DESCRIBE;
+  o["status"] = r.status;
+  o["g_omega"] = r.omega.g;
+  o["g_omega_bootstrap_se"] = r.omega.g_se;
+  o["n_cells_omega"] = r.omega.n_cells;
+  o["omega_m"] = c.omega_m;
+  o["chi"] = r.chi;
+  o["psi"] = r.psi;
+  o["d_env_m"] = r.d_env;
+  o["v_env_m3"] = r.v_env;
+  o["n_contact_spheres"] = r.n_spheres;
+  if (c.shape == "dendrite") o["sphere_inset"] = r.sphere_inset;
+  o["bed_height_m"] = r.bed_height;
   if (has_liquid(c)) {
     // The case in physical units and by its groups (St by Eq. 9 on the case's own grain and fluid).
     const Groups gr = case_groups(c);
-    o << "  \"liquid\": {\"fluid\": \"" << json_escape(c.fluid) << "\", \"fluid_density_kg_m3\": " << c.fluid_density_kg_m3
-      << ", \"fluid_viscosity_pa_s\": " << c.fluid_viscosity_pa_s << ", \"drag_law\": \"" << c.drag_law
-      << "\", \"hindered\": " << (c.hindered ? "true" : "false") << ", \"lubrication\": \"" << c.lubrication
-      << "\", \"added_mass_coefficient\": " << c.added_mass_coefficient << ", \"release\": \"" << c.release << "\"},\n";
-    o << "  \"groups\": {\"stokes_number\": " << gr.stokes << ", \"density_ratio\": " << gr.density_ratio
-      << ", \"v_sed_m_s\": " << gr.v_sed << ", \"reynolds\": " << gr.re << ", \"v_sed_from\": \""
-      << (gr.free_fall ? "free fall, Eq. A2" : "settling, Eq. A1") << "\", \"friction\": " << c.friction
-      << ", \"wall_friction\": " << c.wall_friction << ", \"rolling_friction\": " << c.rolling_friction
-      << ", \"restitution_dry\": " << c.restitution << ", \"chi\": " << r.chi << "},\n";
+    o["liquid"] = {{"fluid", c.fluid}, {"fluid_density_kg_m3", c.fluid_density_kg_m3}, {"fluid_viscosity_pa_s", c.fluid_viscosity_pa_s},
+                   {"drag_law", c.drag_law}, {"hindered", c.hindered}, {"lubrication", c.lubrication},
+                   {"added_mass_coefficient", c.added_mass_coefficient}, {"release", c.release}};
+    o["groups"] = {{"stokes_number", gr.stokes}, {"density_ratio", gr.density_ratio}, {"v_sed_m_s", gr.v_sed}, {"reynolds", gr.re},
+                   {"v_sed_from", gr.free_fall ? "free fall, Eq. A2" : "settling, Eq. A1"}, {"friction", c.friction},
+                   {"wall_friction", c.wall_friction}, {"rolling_friction", c.rolling_friction}, {"restitution_dry", c.restitution},
+                   {"chi", r.chi}};
   }
-  o << "  \"run\": {\"steps\": " << r.steps << ", \"sim_time_s\": " << r.sim_time << ", \"wall_time_s\": " << r.wall_time
-    << ", \"dt_s\": " << r.dt << ", \"max_overlap_fraction\": " << r.max_overlap_frac
-    << ", \"max_unbalanced_force_over_weight\": " << r.max_unbalanced
-    << ", \"mean_unbalanced_force_over_weight\": " << r.mean_unbalanced << ", \"awake_at_stop\": " << r.awake_at_stop << ", \"wakeups\": " << r.wakeups << ", \"list_builds\": " << r.list_builds
-    << ", \"overlapping_sphere_pairs_evaluated\": " << r.contact_evals << ", \"resumed\": " << (r.resumed ? "true" : "false")
-    << "},\n";
-  o << "  \"profile\": [";
-  for (std::size_t k = 0; k < r.profile.size(); ++k)
-    o << (k ? ", " : "") << "{\"z_lo\": " << r.profile[k].z_lo << ", \"z_hi\": " << r.profile[k].z_hi
-      << ", \"g\": " << r.profile[k].g << ", \"n\": " << r.profile[k].n_cells << "}";
-  o << "],\n  \"inputs\": {";
-  for (std::size_t k = 0; k < c.echo.size(); ++k)
-    o << (k ? ", " : "") << "\"" << json_escape(c.echo[k].first) << "\": \"" << json_escape(c.echo[k].second) << "\"";
-  o << "},\n  \"resolved_inputs\": {";
-  const auto all = resolved_inputs(c);
-  for (std::size_t k = 0; k < all.size(); ++k)
-    o << (k ? ", " : "") << "\"" << json_escape(all[k].first) << "\": \"" << json_escape(all[k].second) << "\"";
-  o << "}\n}\n";
-  detail::write_file_atomic(path, o.str());
+  o["run"] = {{"steps", r.steps}, {"sim_time_s", r.sim_time}, {"wall_time_s", r.wall_time}, {"dt_s", r.dt},
+              {"max_overlap_fraction", r.max_overlap_frac}, {"max_unbalanced_force_over_weight", r.max_unbalanced},
+              {"mean_unbalanced_force_over_weight", r.mean_unbalanced}, {"awake_at_stop", r.awake_at_stop}, {"wakeups", r.wakeups},
+              {"list_builds", r.list_builds}, {"overlapping_sphere_pairs_evaluated", r.contact_evals}, {"resumed", r.resumed}};
+  json profile = json::array();
+  for (const auto& p : r.profile) profile.push_back({{"z_lo", p.z_lo}, {"z_hi", p.z_hi}, {"g", p.g}, {"n", p.n_cells}});
+  o["profile"] = profile;
+  json given = json::object(), resolved = json::object();
+  for (const auto& [k, v] : c.echo) given[k] = v;
+  for (const auto& [k, v] : resolved_inputs(c)) resolved[k] = v;
+  o["inputs"] = given;
+  o["resolved_inputs"] = resolved;
+  detail::write_file_atomic(path, o.dump(2) + "\n");
 }
 
-// Pulls a number following "key": from our own result JSON (fixed layout, written above).
-bool json_number(const std::string& text, const std::string& key, double& out) {
-  const auto p = text.find("\"" + key + "\":");
-  if (p == std::string::npos) return false;
-  out = std::strtod(text.c_str() + p + key.size() + 3, nullptr);
-  return std::isfinite(out);
+namespace {
+// A result file's JSON; throws naming the file if it is not JSON.
+nlohmann::json read_result_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open result file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(path + ": not a result file (" + e.what() + ")");
+  }
 }
+}  // namespace
 
 // g(t) trace: one line per trace_every_s of simulated time. On resume the lines written after the
 // checkpoint are dropped, so a killed run ends with the same trace as an uninterrupted one.
@@ -207,25 +201,22 @@ GrainTemplate make_template(const Case& c) {
 }
 
 bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status) {
-  std::ifstream in(path);
-  if (!in) return false;
-  const std::string t((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto s = t.find("\"status\": \"");
-  status = s == std::string::npos ? "" : t.substr(s + 11, t.find('"', s + 11) - s - 11);
-  double cells = 0;
+  if (!std::filesystem::exists(path)) return false;
+  const nlohmann::json j = read_result_json(path);
+  status = j.value("status", "");
   // A result whose region held no grain measured nothing (older files could say g = 0).
-  if (json_number(t, "n_cells_omega", cells) && cells < 1) return false;
-  return json_number(t, "g_omega", g) && json_number(t, "g_omega_bootstrap_se", g_se) && json_number(t, "chi", chi);
+  if (j.value("n_cells_omega", 1) < 1) return false;
+  // (a NaN is written as null)
+  auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
+  g = num("g_omega");
+  g_se = num("g_omega_bootstrap_se");
+  chi = num("chi");
+  return std::isfinite(g) && std::isfinite(chi);
 }
 
 namespace {
 // The case hash a result was written for ("" if it has none: written before v2).
-std::string result_case_hash(const std::string& path) {
-  std::ifstream in(path);
-  const std::string t((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto p = t.find("\"case_hash\": \"");
-  return p == std::string::npos ? "" : t.substr(p + 14, 16);
-}
+std::string result_case_hash(const std::string& path) { return read_result_json(path).value("case_hash", ""); }
 }  // namespace
 
 RunResult run_case(const Case& c, bool quiet) {
