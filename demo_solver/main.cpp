@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // mushy1d: the demo column solver. Links libgrainpack through its installed public API only.
+#include <CLI/CLI.hpp>
 #include <grainpack/grainpack.h>
 
 #include <cmath>
@@ -20,16 +21,6 @@ namespace fs = std::filesystem;
 using namespace mushy;
 
 namespace {
-
-const char* kHelp =
-    "usage: mushy1d run CASE          one column: CSV profiles, bed history, plots in output_dir\n"
-    "       mushy1d ingot CASE        the case with the table-driven packing fraction and with the\n"
-    "                                 constants 0.20, 0.45, 0.637; comparison CSV and plots\n"
-    "       mushy1d verify CASE [--cells 50,100,...]   batch settling against the exact Kynch\n"
-    "                                 solution (any hindered exponent m >= 1): L1 error,\n"
-    "                                 observed order, wall time\n"
-    "options: --out DIR (output_dir), --cells LIST (verify: cell counts, integers 4..10000000)\n"
-    "Case files: docs/demo_solver.md.\n";
 
 struct Table {
   gp_table* t = nullptr;
@@ -187,41 +178,28 @@ int cmd_verify(Config c, const std::vector<int>& cells) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (argc < 3) {
-    std::fputs(kHelp, stderr);
-    return 2;
-  }
+  CLI::App app{"mushy1d: the demo settling-and-packing mushy-zone column on libgrainpack (case files: docs/demo_solver.md)"};
+  app.require_subcommand(1);
+  std::string case_path, out;
+  std::vector<int> cells = {50, 100, 200, 400, 800};
+  auto add_case = [&](CLI::App* sub) {
+    sub->add_option("case", case_path, "case file")->required()->check(CLI::ExistingFile);
+    sub->add_option("--out", out, "output folder (default: the case's output_dir)");
+  };
+  auto* run = app.add_subcommand("run", "one column: CSV profiles, bed history, plots in output_dir");
+  auto* ingot = app.add_subcommand("ingot", "the case with the table-driven packing fraction and with the constants 0.20, "
+                                            "0.45, 0.637; comparison CSV and plots");
+  auto* verify = app.add_subcommand("verify", "batch settling against the exact solution (any hindered exponent m >= 1): "
+                                              "L1 error, observed order, wall time");
+  for (auto* sub : {run, ingot, verify}) add_case(sub);
+  verify->add_option("--cells", cells, "cell counts, comma-separated")->delimiter(',')->check(CLI::Range(4, 10000000));
+  CLI11_PARSE(app, argc, argv);
   try {
-    const std::string cmd = argv[1];
-    Config c = read_config(argv[2]);
-    std::vector<int> cells = {50, 100, 200, 400, 800};
-    for (int i = 3; i < argc; ++i) {
-      if ((!std::strcmp(argv[i], "--cells") || !std::strcmp(argv[i], "--out")) && i + 1 >= argc)
-        throw std::runtime_error(std::string(argv[i]) + " needs a value");
-      if (!std::strcmp(argv[i], "--cells") && i + 1 < argc) {
-        cells.clear();
-        std::stringstream ss(argv[++i]);
-        std::string tok;
-        while (std::getline(ss, tok, ',')) {
-          char* end = nullptr;
-          const long v = std::strtol(tok.c_str(), &end, 10);
-          if (tok.empty() || *end != '\0' || v < 4 || v > 10000000)
-            throw std::runtime_error("--cells: '" + tok + "' is not an integer from 4 to 10000000");
-          cells.push_back(static_cast<int>(v));
-        }
-        if (cells.empty()) throw std::runtime_error("--cells: give at least one cell count");
-      } else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
-        c.output_dir = argv[++i];
-      } else throw std::runtime_error(std::string("unknown option ") + argv[i]);
-    }
-    if (cmd == "run") return cmd_run(c);
-    if (cmd == "ingot") return cmd_ingot(c);
-    if (cmd == "verify") return cmd_verify(c, cells);
-    throw std::runtime_error("unknown command '" + cmd + "' (run, ingot, verify)");
+    Config c = read_config(case_path);
+    if (!out.empty()) c.output_dir = out;
+    if (*run) return cmd_run(c);
+    if (*ingot) return cmd_ingot(c);
+    return cmd_verify(c, cells);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mushy1d: %s\n", e.what());
     return 1;

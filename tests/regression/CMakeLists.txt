@@ -40,3 +40,36 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
             "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/dem_trace" -P ${CMAKE_CURRENT_SOURCE_DIR}/dem_trace.cmake)
   set_tests_properties(regression.dem_trace_lines PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
+# gp_dem and mushy1d (CLI11): --help on every subcommand, unknown options and bad values refused.
+set(program_errors)
+if(GRAINPACK_BUILD_PRECOMPUTE)
+  foreach(sub run shape lammps-data measure)
+    add_test(NAME regression.gp_dem_help.${sub} COMMAND gp_dem ${sub} --help)
+    set_tests_properties(regression.gp_dem_help.${sub} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "Usage: .*gp_dem ${sub}")
+  endforeach()
+  list(APPEND program_errors
+    "gp_dem|dem_unknown_option|run ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case --bogus|The following argument was not expected: --bogus"
+    "gp_dem|dem_missing_case|run /nonexistent.case|File does not exist: /nonexistent.case"
+    "gp_dem|dem_omega_count|measure ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case --omega-d 1 2 3|omega-d")
+endif()
+if(GRAINPACK_BUILD_DEMO)
+  foreach(sub run ingot verify)
+    add_test(NAME regression.mushy1d_help.${sub} COMMAND mushy1d ${sub} --help)
+    set_tests_properties(regression.mushy1d_help.${sub} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "Usage: .*mushy1d ${sub}")
+  endforeach()
+  list(APPEND program_errors
+    "mushy1d|demo_cells_zero|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells 0|not in range 4 to 10000000"
+    "mushy1d|demo_cells_text|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells abc|abc"
+    "mushy1d|demo_unknown_option|run ${PROJECT_SOURCE_DIR}/demo_solver/cases/ingot.case --cfl 2|were not expected: 2 --cfl")
+endif()
+foreach(entry IN LISTS program_errors)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 prog)
+  list(GET parts 1 name)
+  list(GET parts 2 args)
+  list(GET parts 3 expect)
+  add_test(NAME regression.cli_error.${name}
+    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:${prog}>" "-DARGS=${args}" "-DEXPECT=${expect}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+  set_tests_properties(regression.cli_error.${name} PROPERTIES LABELS regression)
+endforeach()
