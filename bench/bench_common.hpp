@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "table.hpp"
-#include "test_tables.hpp"
+#include "synthetic_tables.hpp"
 
 namespace grainpack::bench {
 

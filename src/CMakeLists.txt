@@ -26,6 +26,9 @@ target_include_directories(grainpack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 
 add_library(grainpack c_api.cpp lookup.cpp ${builtin_cpp} $<TARGET_OBJECTS:grainpack_objects>)
 add_library(grainpack::grainpack ALIAS grainpack)
+# What a consumer's compiler must offer for the public headers: C99 for grainpack.h, C++17 for
+# the header-only wrapper grainpack.hpp.
+target_compile_features(grainpack PUBLIC c_std_99 cxx_std_17)
 set_target_properties(grainpack PROPERTIES VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)

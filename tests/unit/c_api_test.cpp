@@ -11,7 +11,7 @@
 
 #include "grainpack/grainpack.h"
 #include "grainpack/grainpack.hpp"
-#include "test_tables.hpp"
+#include "synthetic_tables.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 
 #include "errors.hpp"
 #include "table.hpp"
-#include "test_tables.hpp"
+#include "synthetic_tables.hpp"
 
 namespace {
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Synthetic tables for the tests, written with the library's own writer.
-#ifndef GRAINPACK_TESTS_TEST_TABLES_HPP
-#define GRAINPACK_TESTS_TEST_TABLES_HPP
+// Synthetic tables for the tests and the benchmarks (internal: not installed), written with the
+// library's own writer.
+#ifndef GRAINPACK_SRC_SYNTHETIC_TABLES_HPP
+#define GRAINPACK_SRC_SYNTHETIC_TABLES_HPP
 
 #include <cmath>
 #include <filesystem>
@@ -45,4 +46,4 @@ inline double smooth_surface(double chi, double lst) {
 
 }  // namespace grainpack::test
 
-#endif  // GRAINPACK_TESTS_TEST_TABLES_HPP
+#endif  // GRAINPACK_SRC_SYNTHETIC_TABLES_HPP
