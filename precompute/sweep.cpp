@@ -19,6 +19,9 @@
 #include <mpi.h>
 #endif
 
+#include <CLI/CLI.hpp>
+#include <charconv>
+
 #include "git_version.h"
 #include "dem/case_file.hpp"
 #include "dem/run.hpp"
@@ -70,7 +73,12 @@ Sweep read_sweep(const std::string& path) {
     if (k == "base") s.base_text = slurp((dir / v).string());
     else if (k == "out_dir") s.out_dir = (dir / v).string();
     else if (k == "table") s.table_path = (dir / v).string();
-    else if (k == "replicas") { s.replicas = std::atoi(v.c_str()); if (s.replicas < 1) bad("must be >= 1"); }
+    else if (k == "replicas") {
+      int r = 0;
+      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), r);
+      if (v.empty() || ec != std::errc() || p != v.data() + v.size() || r < 1 || r > 10000) bad("must be an integer from 1 to 10000");
+      s.replicas = r;
+    }
     else if (k == "vary") s.shapes.push_back(v);
     else if (k == "drag_times_s") {
       std::istringstream ds(v);
@@ -238,13 +246,28 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
 #endif
   int rc = 0;
+  CLI::App app{"gp_sweep: a sweep of DEM cases over shapes, Stokes numbers and replicas, resumable; "
+               "mpirun -np N gp_sweep run ... spreads the jobs over ranks (docs/dem_case_format.md)"};
+  app.require_subcommand(1);
+  std::string sweep_path;
+  for (const auto& [name, what] : {std::pair<const char*, const char*>{"run", "run the jobs not yet done, then write the table"},
+                                   {"table", "write the table from the finished results"},
+                                   {"list", "list the jobs"}})
+    app.add_subcommand(name, what)->add_option("sweep", sweep_path, "sweep file")->required()->check(CLI::ExistingFile);
   try {
-    if (argc < 3 || (std::strcmp(argv[1], "run") && std::strcmp(argv[1], "table") && std::strcmp(argv[1], "list")))
-      throw std::runtime_error("usage: gp_sweep run|table|list SWEEP_FILE   (mpirun -np N gp_sweep run ... spreads the jobs)");
-    const Sweep s = read_sweep(argv[2]);
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    rc = rank == 0 ? app.exit(e) : (e.get_exit_code() != 0);
+#ifdef GRAINPACK_HAVE_MPI
+    MPI_Finalize();
+#endif
+    return rc;
+  }
+  try {
+    const Sweep s = read_sweep(sweep_path);
     const auto jobs = jobs_of(s);
     fs::create_directories(s.out_dir);
-    const std::string cmd = argv[1];
+    const std::string cmd = app.get_subcommands().front()->get_name();
     if (cmd == "list" && rank == 0)
       for (const auto& j : jobs) std::printf("%s\n", j.name.c_str());
     if (cmd == "run") {
@@ -272,7 +295,7 @@ int main(int argc, char** argv) {
 #endif
     }
     if ((cmd == "table" || (cmd == "run" && !s.table_path.empty())) && rank == 0)
-      make_table(s, jobs, std::string("gp_sweep run ") + argv[2]);
+      make_table(s, jobs, std::string("gp_sweep run ") + sweep_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gp_sweep: %s\n", e.what());
     rc = 1;
