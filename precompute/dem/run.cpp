@@ -252,7 +252,7 @@ RunResult run_case(const Case& c, bool quiet) {
   const double wall_before = sys.stats().wall_s;  // of the processes before this one (resumed)
   Trace trace(c, sys, r.resumed);
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
-  const double v_sed = has_liquid(c) ? case_groups(c).v_sed : 0;  // for the time-left bound
+  const double t_start = sys.stats().time;  // simulated time at this process's start (resumed runs)
   const int n = c.n_grains;
   // The grains whose rest ends the run: all, or (stop_scope = omega) those below z_stop.
   const bool omega_scope = c.stop_scope == "omega";
@@ -297,28 +297,13 @@ RunResult run_case(const Case& c, bool quiet) {
       last_ckpt = Clock::now();
     }
     if (!quiet && seconds_since(last_progress) > c.progress_wall_s) {
-      const int awake = sys.n_awake();
-      const double el = seconds_since(t0), frac = double(n - awake) / n;
-      // Time left: from the share of grains at rest once some are; before that a lower bound,
-      // the fall of the highest grain onto a bed of all grains at g ~ 0.6.
-      double eta = NAN;
-      const char* bound = "~";
-      if (frac > 0.02) {
-        eta = el * (1 - frac) / frac;
-      } else if (sys.stats().time > 0) {
-        double z_top = 0;
-        for (const auto& b : sys.bodies()) z_top = std::max(z_top, b.x.z());
-        const double bed = n * sys.grain().volume / (c.domain_m[0] * c.domain_m[1] * 0.6), h = z_top - bed;
-        if (h > 0) {
-          const double fall = v_sed > 0 ? h / v_sed
-                              : c.drag_time_s > 0 ? h / (c.gravity_m_s2 * c.drag_time_s) : std::sqrt(2 * h / c.gravity_m_s2);
-          eta = fall * el / sys.stats().time;
-          bound = ">";
-        }
-      }
-      std::fprintf(stderr, "[%6.0f s] t_sim=%.3f s step=%lld awake=%d/%d KE=%.3g J overlap_max=%.2f%% eta%s%.0f s\n", el,
-                   sys.stats().time, (long long)sys.stats().steps, awake, n, sys.kinetic_energy(),
-                   100 * sys.stats().max_overlap_frac, bound, eta);
+      // No time-left estimate: neither the share of grains asleep nor a fall time tracks what is
+      // left (they read 52-117 s, then 6260 s, then 3 s in a 580 s run). The simulated-time rate
+      // and the kinetic energy say how it goes.
+      const double el = seconds_since(t0);
+      std::fprintf(stderr, "[%6.0f s] t_sim=%.3f s step=%lld awake=%d/%d KE=%.3g J overlap_max=%.2f%% rate=%.3g sim-s/wall-s\n", el,
+                   sys.stats().time, (long long)sys.stats().steps, sys.n_awake(), n, sys.kinetic_energy(),
+                   100 * sys.stats().max_overlap_frac, el > 0 ? (sys.stats().time - t_start) / el : 0.0);
       last_progress = Clock::now();
     }
   }

@@ -25,11 +25,16 @@ constexpr double kPi = std::numbers::pi;
 
 using test::free_space;
 
-// Two spheres approaching head-on at v0 each; returns the restitution after they separate.
-double collide(double e_set, bool tension = true) {
+// Two spheres approaching head-on at v0 each: the restitution after they separate, and how long
+// they overlapped.
+struct Collision {
+  double e, duration_s, dt_s, mass;
+};
+Collision collide_at(double e_set, double dt_fraction, bool tension = true) {
   Case c = free_space(2);
   c.restitution = e_set;
   c.dashpot_tension = tension;
+  c.dt_fraction = dt_fraction;
   System s(c, make_sphere(c.d_env_m));
   s.initialise();
   auto& b = s.bodies();
@@ -38,9 +43,15 @@ double collide(double e_set, bool tension = true) {
   b[1].x = Vector3d(0.025 + 0.006, 0.025, 0.025);
   b[0].v = Vector3d(v0, 0, 0);
   b[1].v = Vector3d(-v0, 0, 0);
-  for (int k = 0; k < 3000; ++k) s.step();
-  return (b[1].v.x() - b[0].v.x()) / (2 * v0);
+  long touching = 0;
+  const int steps = static_cast<int>(3000 * 0.05 / dt_fraction);
+  for (int k = 0; k < steps; ++k) {
+    s.step();
+    touching += (b[1].x - b[0].x).norm() < c.d_env_m;
+  }
+  return {(b[1].v.x() - b[0].v.x()) / (2 * v0), touching * s.dt(), s.dt(), s.mass()};
 }
+double collide(double e_set, bool tension = true) { return collide_at(e_set, 0.05, tension).e; }
 
 TEST(ContactLawTest, RestitutionMatchesTheSetValue) {
   // Linear spring-dashpot (Kelvin-Voigt): e = exp(-pi zeta / sqrt(1 - zeta^2)) exactly, up to
@@ -52,6 +63,21 @@ TEST(ContactLawTest, RestitutionMatchesTheSetValue) {
   // Without the pull at separation the same dashpot rebounds (Schwager & Poschel,
   // Phys. Rev. E 75, 051304 (2007)): a reason the classical form is the default.
   EXPECT_GT(collide(0.0, false), 0.05);
+}
+
+// The step's error is first order: five times finer, five times closer (a loose tolerance alone
+// could not tell a wrong law from a coarse step). And the contact lasts the half period of the
+// damped oscillator, pi / omega_d with omega_d = omega_0 sqrt(1 - zeta^2), m_eff = m / 2.
+TEST(ContactLawTest, RestitutionConvergesWithTheStepAndTheContactLastsHalfAPeriod) {
+  for (const double e : {0.9, 0.5}) {
+    const Collision coarse = collide_at(e, 0.05), fine = collide_at(e, 0.01);
+    EXPECT_LT(std::abs(fine.e - e), 0.3 * std::abs(coarse.e - e) + 1e-4) << e;
+    EXPECT_NEAR(fine.e, e, 0.005) << e;
+    const double kn = Case{}.kn_n_m, m_eff = 0.5 * fine.mass, le = std::log(e);
+    const double zeta = -le / std::sqrt(le * le + kPi * kPi);
+    const double t_c = kPi / (std::sqrt(kn / m_eff) * std::sqrt(1 - zeta * zeta));
+    EXPECT_NEAR(fine.duration_s, t_c, 2 * fine.dt_s) << e;
+  }
 }
 
 TEST(StaticsTest, SphereRestsAtTheSpringHeight) {

@@ -123,10 +123,14 @@ TEST(ConservationTest, SolidMassToRoundOff) {
   EXPECT_GT(s.final_bed_height_m, 0.0);
 }
 
-TEST(PerformanceTest, IngotWith400CellsUnderOneSecond) {
+// The work the ingot case takes, not its wall time (which depends on the machine's load; timed in
+// docs/benchmarks.md §3, bar < 1 s): a change that doubles the steps or lookups fails here.
+TEST(WorkTest, IngotStepsAndLookupsStayBounded) {
   BuiltinTable t;
   const Summary s = Column(ingot(), t.t).run();
-  EXPECT_LT(s.wall_s, 1.0) << "steps " << s.steps;  // on the dev VM ~0.2 s
+  EXPECT_LT(s.steps, 2500);        // measured 1942
+  EXPECT_LT(s.lookups, 1300000);   // measured 1 010 979
+  EXPECT_LT(s.rhs_calls, 7500);    // measured 6028
 }
 
 // --- stability limits ------------------------------------------------------------------------
