@@ -73,3 +73,9 @@ foreach(entry IN LISTS program_errors)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
   set_tests_properties(regression.cli_error.${name} PROPERTIES LABELS regression)
 endforeach()
+if(GRAINPACK_BUILD_PRECOMPUTE)
+  # SIGKILL of the real binaries at several moments, resumed: results equal an uninterrupted run's.
+  add_test(NAME regression.kill9_resume
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/kill9.sh $<TARGET_FILE:gp_dem> $<TARGET_FILE:gp_sweep> ${CMAKE_CURRENT_BINARY_DIR}/kill9)
+  set_tests_properties(regression.kill9_resume PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 1)
+endif()
