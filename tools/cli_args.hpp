@@ -35,7 +35,7 @@ class Args {
       const std::string key = a.substr(2);
       if (!known.count(key) && !flags.count(key)) throw UsageError("unknown option " + a);
       if (flags.count(key)) {
-        values_[key] = "1";
+        values_.insert_or_assign(key, std::string(1, '1'));  // (not = "1": GCC 12 -Wrestrict false positive)
         continue;
       }
       if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
