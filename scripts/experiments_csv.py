@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Regenerates docs/validation/experiments.csv from the calibrated model's result files.
 
-usage: scripts/experiments_csv.py [RUNS_DIR] > docs/validation/experiments.csv
+usage: scripts/experiments_csv.py [RUNS_DIR [DENDRITE_DIR]] > docs/validation/experiments.csv
 
 RUNS_DIR (default runs/experiments) holds <shape>_<fluid>_s<seed>.result.json, made by
-`gp_dem run` on the cases of precompute/cases/experiments/ (docs/validation.md section 9).
+`gp_dem run` on the cases of precompute/cases/experiments/ (docs/validation.md section 9);
+the dendrite rows come from DENDRITE_DIR (default runs/experiments_vol: the volume-matched
+contact spheres chosen in section 10; runs/experiments holds the inscribed ones).
 One row per shape (sphere, dendrite45) and fluid (glycerol, glycerol_water, water, air):
 st is Eq. 9 on the case's own grain and fluid (Eq. A2 in air), g_dem the mean over the seeds,
 g_dem_sd their standard deviation (n_runs >= 2) or, for a single run, its bootstrap standard
@@ -20,6 +22,7 @@ import re
 import sys
 
 runs = sys.argv[1] if len(sys.argv) > 1 else "runs/experiments"
+dendrite_runs = sys.argv[2] if len(sys.argv) > 2 else "runs/experiments_vol"
 # Olmedilla et al., Phys. Rev. E 97, 012910 (2018), Sec. V B.
 experiment = {("sphere", "glycerol"): (0.575, 0.008), ("sphere", "air"): (0.628, 0.011),
               ("dendrite45", "glycerol"): (0.397, 0.012), ("dendrite45", "air"): (0.468, 0.018)}
@@ -28,7 +31,8 @@ print("shape,fluid,st,g_dem,g_dem_sd,n_runs,g_exp,g_exp_err,fitted")
 for shape in ("sphere", "dendrite45"):
     for fluid in ("glycerol", "glycerol_water", "water", "air"):
         g, se, st = [], [], None
-        for path in sorted(glob.glob(os.path.join(runs, f"{shape}_{fluid}_s*.result.json"))):
+        where = dendrite_runs if shape == "dendrite45" else runs
+        for path in sorted(glob.glob(os.path.join(where, f"{shape}_{fluid}_s*.result.json"))):
             if not re.search(rf"{shape}_{fluid}_s\d+\.result\.json$", path):
                 continue
             with open(path) as f:
