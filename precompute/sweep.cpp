@@ -24,6 +24,7 @@
 
 #include "git_version.h"
 #include "dem/case_file.hpp"
+#include "dem/liquid.hpp"
 #include "dem/run.hpp"
 #include "grainpack/version.h"
 #include "table.hpp"
@@ -166,7 +167,12 @@ dem::Case case_of(const Sweep& s, const Job& j) {
 
 // Stokes number of the DEM's liquid: Stokes drag with relaxation time tau gives v_sed = g tau
 // and Eq. (9) St = rho_s d v / (9 mu) = 2 tau v / d = 2 g tau^2 / d.
-double st_of(const dem::Case& c) { return 2.0 * c.gravity_m_s2 * c.drag_time_s * c.drag_time_s / c.d_env_m; }
+// With a liquid, St is Eq. 9 on the case's own grain and fluid (the groups every result records),
+// not the background drag's.
+double st_of(const dem::Case& c) {
+  if (dem::has_liquid(c)) return dem::case_groups(c).stokes;
+  return 2.0 * c.gravity_m_s2 * c.drag_time_s * c.drag_time_s / c.d_env_m;
+}
 
 void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string& command) {
   const std::size_t ns = s.drag_times.size(), na = s.shapes.size();
