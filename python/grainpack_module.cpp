@@ -165,16 +165,18 @@ PYBIND11_MODULE(_core, m) {
   m.def("globular_shape", [](double xi) { return shape3(gp_globular_shape, xi, "globular_shape"); }, py::arg("xi"),
         "(psi, chi, eta) of the globular envelope, Eq. (5)");
   m.def("spheroid_shape", [](double aspect) { return shape3(gp_spheroid_shape, aspect, "spheroid_shape"); }, py::arg("aspect"));
-  m.def("dendrite_theta_from_chi", [](double chi) {
-    double t;
-    check(gp_dendrite_theta_from_chi(chi, &t), "dendrite_theta_from_chi");
-    return t;
-  }, py::arg("chi"), "apex angle (rad) of the dendrite whose chi is given");
-  m.def("globular_xi_from_chi", [](double chi) {
-    double x;
-    check(gp_globular_xi_from_chi(chi, &x), "globular_xi_from_chi");
-    return x;
-  }, py::arg("chi"));
+  // The inverses: one output from one input.
+  auto inverse = [](gp_status (*f)(double, double*), const char* what) {
+    return [f, what](double chi) {
+      double out;
+      check(f(chi, &out), what);
+      return out;
+    };
+  };
+  m.def("dendrite_theta_from_chi", inverse(gp_dendrite_theta_from_chi, "dendrite_theta_from_chi"), py::arg("chi"),
+        "apex angle (rad) of the dendrite whose chi is given");
+  m.def("globular_xi_from_chi", inverse(gp_globular_xi_from_chi, "globular_xi_from_chi"), py::arg("chi"),
+        "xi of the globular envelope whose chi is given");
   m.def("stokes_number", [](double rho_s, double d, double v, double mu) {
     double st;
     check(gp_stokes_number(rho_s, d, v, mu, &st), "stokes_number");

@@ -5,24 +5,28 @@ add_test(NAME regression.table_checksums
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tables)
 add_test(NAME regression.tables_validate
   COMMAND grainpack_cli table validate ${PROJECT_SOURCE_DIR}/tables/eq11_correlation.v1.csv)
-set(cli_errors
-  "lookup_nan|lookup --chi nan --st 0.1|not a finite number"
-  "lookup_range|lookup --chi 0.2 --st 0.1|table covers chi"
-  "unknown_option|shape dendrite --theta 45|unknown option --theta"
-  "bad_family|shape cube|unknown shape family"
-  "missing_file|lookup --chi 0.7 --st 0.1 --table /nonexistent.csv|/nonexistent.csv: cannot open"
-  "inverse_impossible|inverse globular --chi 0.5|no globular envelope has chi"
-  "settle_upward|stokes --rho-s 900 --rho-f 1000 --mu 1e-3 --d 1e-3|must exceed fluid density")
-foreach(entry IN LISTS cli_errors)
-  string(REPLACE "|" ";" parts "${entry}")
-  list(GET parts 0 name)
-  list(GET parts 1 args)
-  list(GET parts 2 expect)
-  add_test(NAME regression.cli_error.${name}
-    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:grainpack_cli>" "-DARGS=${args}" "-DEXPECT=${expect}"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
-  set_tests_properties(regression.cli_error.${name} PROPERTIES LABELS regression)
-endforeach()
+# Each entry "program|name|arguments|text stderr must hold": the program must fail saying so.
+function(program_error_tests)
+  foreach(entry IN LISTS ARGN)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 prog)
+    list(GET parts 1 name)
+    list(GET parts 2 args)
+    list(GET parts 3 expect)
+    add_test(NAME regression.cli_error.${name}
+      COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:${prog}>" "-DARGS=${args}" "-DEXPECT=${expect}"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+    set_tests_properties(regression.cli_error.${name} PROPERTIES LABELS regression)
+  endforeach()
+endfunction()
+program_error_tests(
+  "grainpack_cli|lookup_nan|lookup --chi nan --st 0.1|not a finite number"
+  "grainpack_cli|lookup_range|lookup --chi 0.2 --st 0.1|table covers chi"
+  "grainpack_cli|unknown_option|shape dendrite --theta 45|unknown option --theta"
+  "grainpack_cli|bad_family|shape cube|unknown shape family"
+  "grainpack_cli|missing_file|lookup --chi 0.7 --st 0.1 --table /nonexistent.csv|/nonexistent.csv: cannot open"
+  "grainpack_cli|inverse_impossible|inverse globular --chi 0.5|no globular envelope has chi"
+  "grainpack_cli|settle_upward|stokes --rho-s 900 --rho-f 1000 --mu 1e-3 --d 1e-3|must exceed fluid density")
 # --help works on every subcommand
 foreach(sub shape inverse stokes table-ii approach lookup table)
   add_test(NAME regression.cli_help.${sub} COMMAND grainpack_cli ${sub} --help)
@@ -62,17 +66,7 @@ if(GRAINPACK_BUILD_DEMO)
     "mushy1d|demo_cells_text|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells abc|abc"
     "mushy1d|demo_unknown_option|run ${PROJECT_SOURCE_DIR}/demo_solver/cases/ingot.case --cfl 2|were not expected: 2 --cfl")
 endif()
-foreach(entry IN LISTS program_errors)
-  string(REPLACE "|" ";" parts "${entry}")
-  list(GET parts 0 prog)
-  list(GET parts 1 name)
-  list(GET parts 2 args)
-  list(GET parts 3 expect)
-  add_test(NAME regression.cli_error.${name}
-    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:${prog}>" "-DARGS=${args}" "-DEXPECT=${expect}"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
-  set_tests_properties(regression.cli_error.${name} PROPERTIES LABELS regression)
-endforeach()
+program_error_tests(${program_errors})
 if(GRAINPACK_BUILD_PRECOMPUTE)
   # SIGKILL of the real binaries at several moments, resumed: results equal an uninterrupted run's.
   add_test(NAME regression.kill9_resume
