@@ -45,22 +45,24 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
   set_tests_properties(regression.dem_trace_lines PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 # gp_dem and mushy1d (CLI11): --help on every subcommand, unknown options and bad values refused.
+# --help of each subcommand of a CLI11 program prints its usage.
+function(subcommand_help_tests prog)
+  foreach(sub IN LISTS ARGN)
+    add_test(NAME regression.${prog}_help.${sub} COMMAND ${prog} ${sub} --help)
+    set_tests_properties(regression.${prog}_help.${sub} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "Usage: .*${prog} ${sub}")
+  endforeach()
+endfunction()
 set(program_errors)
 if(GRAINPACK_BUILD_PRECOMPUTE)
-  foreach(sub run shape lammps-data measure)
-    add_test(NAME regression.gp_dem_help.${sub} COMMAND gp_dem ${sub} --help)
-    set_tests_properties(regression.gp_dem_help.${sub} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "Usage: .*gp_dem ${sub}")
-  endforeach()
+  subcommand_help_tests(gp_dem run shape lammps-data measure)
+  subcommand_help_tests(gp_sweep run table list)
   list(APPEND program_errors
     "gp_dem|dem_unknown_option|run ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case --bogus|The following argument was not expected: --bogus"
     "gp_dem|dem_missing_case|run /nonexistent.case|File does not exist: /nonexistent.case"
     "gp_dem|dem_omega_count|measure ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case --omega-d 1 2 3|omega-d")
 endif()
 if(GRAINPACK_BUILD_DEMO)
-  foreach(sub run ingot verify)
-    add_test(NAME regression.mushy1d_help.${sub} COMMAND mushy1d ${sub} --help)
-    set_tests_properties(regression.mushy1d_help.${sub} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "Usage: .*mushy1d ${sub}")
-  endforeach()
+  subcommand_help_tests(mushy1d run ingot verify)
   list(APPEND program_errors
     "mushy1d|demo_cells_zero|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells 0|not in range 4 to 10000000"
     "mushy1d|demo_cells_text|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells abc|abc"
