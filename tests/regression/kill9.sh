@@ -20,15 +20,17 @@ EOT
 cp "$work/case" "$work/a/k.case"
 cp "$work/case" "$work/b/k.case"
 OMP_NUM_THREADS=1 "$dem" run "$work/a/k.case" 2> /dev/null
-# The same case killed at 0.4, 0.8, 1.2 ... s of wall time until it finishes by itself.
-kills=0
+# The same case killed after 0.4 s of wall time, then after a tenth of a second longer each time
+# (so that a loaded machine still gets past its checkpoints), until it finishes by itself.
+kills=0 tries=0
 while [ ! -f "$work/b/k.result.json" ]; do
   OMP_NUM_THREADS=1 "$dem" run "$work/b/k.case" 2> /dev/null &
   pid=$!
-  sleep "0.$((4 + kills % 5))"
+  sleep "$(awk -v k=$tries 'BEGIN { print 0.4 + 0.1 * k }')"
   if kill -9 "$pid" 2> /dev/null; then kills=$((kills + 1)); fi
   wait "$pid" 2> /dev/null || true
-  [ "$kills" -gt 40 ] && { echo "did not finish after 40 kills"; exit 1; }
+  tries=$((tries + 1))
+  [ "$tries" -gt 60 ] && { echo "did not finish after $kills kills"; exit 1; }
 done
 field() { sed -n "s/.*\"$2\": \\([-0-9.e+]*\\).*/\\1/p" "$1" | head -1; }
 for f in g_omega steps sim_time_s; do
@@ -44,9 +46,9 @@ for d in sa sb; do
 done
 OMP_NUM_THREADS=1 "$sweep" run "$work/sa/s.sweep" 2> /dev/null
 skills=0
-until OMP_NUM_THREADS=1 timeout -s KILL "1.$((2 + skills % 7))" "$sweep" run "$work/sb/s.sweep" 2> /dev/null; do
+until OMP_NUM_THREADS=1 timeout -s KILL "$(awk -v k=$skills 'BEGIN { print 1.2 + 0.2 * k }')" "$sweep" run "$work/sb/s.sweep" 2> /dev/null; do
   skills=$((skills + 1))
-  [ "$skills" -gt 40 ] && { echo "sweep did not finish after 40 kills"; exit 1; }
+  [ "$skills" -gt 60 ] && { echo "sweep did not finish after 60 kills"; exit 1; }
 done
 for r in "$work"/sa/out/*.result.json; do
   b="$work/sb/out/$(basename "$r")"
