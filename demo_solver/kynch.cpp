@@ -32,18 +32,20 @@ double Kynch::flux_slope(double g) const {
   return v0 * std::pow(1 - x, m - 1) * (1 - (m + 1) * x);
 }
 
-double Kynch::tangent_state() const {
+Kynch::Kynch(double height_m, double g0_, double gp_, double v0_m_s, double m_)
+    : height(height_m), g0(g0_), gp(gp_), v0(v0_m_s), m(m_) {
+  g_t_ = solve_tangent_state();
+  const double rise = m == 1 ? flux(g0) / (gp - g0) : -flux_slope(g_t_);
+  t_meet_ = height / (top_speed() + rise);
+}
+
+double Kynch::solve_tangent_state() const {
   if (m == 1) return gp;
   const double g_infl = 2 * gp / (m + 1);  // f'' = 0: concave below, convex above
   if (g0 >= g_infl) return g0;             // the fan starts at g0 itself
   // The chord from g0 touches f in its convex part: f'(u) (u - g0) = f(u) - f(g0).
   const double f0 = flux(g0);
   return bisect([&](double u) { return flux_slope(u) * (u - g0) - (flux(u) - f0); }, g_infl, gp);
-}
-
-double Kynch::meet_time() const {
-  const double rise = m == 1 ? flux(g0) / (gp - g0) : -flux_slope(tangent_state());
-  return height / (top_speed() + rise);
 }
 
 double Kynch::fan_state(double z, double t) const {

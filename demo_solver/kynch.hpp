@@ -17,13 +17,16 @@ struct Kynch {
   double height, g0, gp, v0;
   double m = 1;  // hindered exponent, >= 1
 
+  // The tangent state and the meeting time, which every query needs, are solved for once here.
+  Kynch(double height_m, double g0_, double gp_, double v0_m_s, double m_ = 1);
+
   double flux(double g) const;        // f(g), downward, m/s
   double flux_slope(double g) const;  // f'(g)
   // State below the rising shock (gp for m = 1; the fan's tangent state for m > 1).
-  double tangent_state() const;
+  double tangent_state() const { return g_t_; }
   double top_speed() const { return flux(g0) / g0; }  // downward, m/s
   // Time at which the suspension top meets the bed (after it, no suspension at g0 is left).
-  double meet_time() const;
+  double meet_time() const { return t_meet_; }
   double top(double t) const;  // top of the suspension, m
   double bed(double t) const;  // top of the bed (rising shock or top of the fan), m
   // Height at which g first falls below `level` going up from the floor (level in (0, gp]).
@@ -37,6 +40,8 @@ struct Kynch {
  private:
   double fan_state(double z, double t) const;  // g in the fan: -f'(g) = z / t
   double top_state(double t) const;            // phase 2: state just below the top shock
+  double solve_tangent_state() const;
+  double g_t_ = 0, t_meet_ = 0;
 };
 
 }  // namespace mushy

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>

@@ -182,17 +182,18 @@ PYBIND11_MODULE(_core, m) {
     check(gp_stokes_number(rho_s, d, v, mu, &st), "stokes_number");
     return st;
   }, py::arg("rho_s_kg_m3"), py::arg("d_m"), py::arg("v_sed_m_s"), py::arg("mu_l_pa_s"), "Eq. (9): St = rho_s d v / (9 mu)");
-  m.def("settling_velocity", [](double rho_s, double rho_f, double mu, double d, double g) {
-    double v, re;
-    check(gp_settling_velocity(rho_s, rho_f, mu, d, g, &v, &re), "settling_velocity");
-    return py::make_tuple(v, re);
-  }, py::arg("rho_s_kg_m3"), py::arg("rho_f_kg_m3"), py::arg("mu_f_pa_s"), py::arg("d_m"), py::arg("g_m_s2") = 9.81,
-        "(v_sed, Re) of Eq. (A1)");
-  m.def("stokes_number_settling", [](double rho_s, double rho_l, double mu, double d, double g) {
-    double st, v;
-    check(gp_stokes_number_settling(rho_s, rho_l, mu, d, g, &st, &v), "stokes_number_settling");
-    return py::make_tuple(st, v);
-  }, py::arg("rho_s_kg_m3"), py::arg("rho_l_kg_m3"), py::arg("mu_l_pa_s"), py::arg("d_m"), py::arg("g_m_s2") = 9.81,
+  // The settling calls: five inputs, two outputs.
+  auto settling = [](gp_status (*f)(double, double, double, double, double, double*, double*), const char* what) {
+    return [f, what](double rho_s, double rho_f, double mu, double d, double g) {
+      double a, b;
+      check(f(rho_s, rho_f, mu, d, g, &a, &b), what);
+      return py::make_tuple(a, b);
+    };
+  };
+  m.def("settling_velocity", settling(gp_settling_velocity, "settling_velocity"), py::arg("rho_s_kg_m3"), py::arg("rho_f_kg_m3"),
+        py::arg("mu_f_pa_s"), py::arg("d_m"), py::arg("g_m_s2") = 9.81, "(v_sed, Re) of Eq. (A1)");
+  m.def("stokes_number_settling", settling(gp_stokes_number_settling, "stokes_number_settling"), py::arg("rho_s_kg_m3"),
+        py::arg("rho_l_kg_m3"), py::arg("mu_l_pa_s"), py::arg("d_m"), py::arg("g_m_s2") = 9.81,
         "(St, v_sed) of a grain settling in a melt: Appendix A, then Eq. (9)");
   m.def("free_fall_velocity", [](double g, double h) {
     double v;

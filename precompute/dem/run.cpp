@@ -61,12 +61,16 @@ void write_vtk(const System& sys, const std::string& prefix) {
   detail::write_file_atomic(prefix + ".spheres.vtk", s.str());
 }
 
-// The case hash as the result file writes it: 16 hex digits.
-std::string case_hash_text(const Case& c) {
-  char hash[32];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(case_hash(c)));
-  return hash;
+namespace {
+// A hash as the result file writes it: 16 hex digits.
+std::string hash_text(std::uint64_t h) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
+}  // namespace
+
+std::string case_hash_text(const Case& c) { return hash_text(case_hash(c)); }
 
 void write_result(const Case& c, const RunResult& r, const std::string& path) {
   using json = nlohmann::ordered_json;
@@ -200,9 +204,9 @@ GrainTemplate make_template(const Case& c) {
   return make_from_file(c.sphere_file, d);
 }
 
-bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status) {
-  if (!std::filesystem::exists(path)) return false;
-  const nlohmann::json j = read_result_json(path);
+namespace {
+// g, its error, chi and the status of a parsed result; false if it measured nothing.
+bool result_g(const nlohmann::json& j, double& g, double& g_se, double& chi, std::string& status) {
   status = j.value("status", "");
   // A result whose region held no grain measured nothing (older files could say g = 0).
   if (j.value("n_cells_omega", 1) < 1) return false;
@@ -213,11 +217,11 @@ bool read_result_g(const std::string& path, double& g, double& g_se, double& chi
   chi = num("chi");
   return std::isfinite(g) && std::isfinite(chi);
 }
-
-namespace {
-// The case hash a result was written for ("" if it has none: written before v2).
-std::string result_case_hash(const std::string& path) { return read_result_json(path).value("case_hash", ""); }
 }  // namespace
+
+bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status) {
+  return std::filesystem::exists(path) && result_g(read_result_json(path), g, g_se, chi, status);
+}
 
 RunResult run_case(const Case& c, bool quiet) {
   const std::string result_path = c.output_prefix + ".result.json";
@@ -225,15 +229,15 @@ RunResult run_case(const Case& c, bool quiet) {
   RunResult r;
   if (std::filesystem::exists(result_path)) {
     // A result is reused only for the case it was computed for.
-    const std::string want = case_hash_text(c), have = result_case_hash(result_path);
-    char legacy[32];
-    std::snprintf(legacy, sizeof legacy, "%016llx", static_cast<unsigned long long>(legacy_case_hash(c)));
-    if (have != want && have != legacy)
+    // One read of the file: its case hash ("" if written before v2), then its numbers.
+    const nlohmann::json j = read_result_json(result_path);
+    const std::string want = case_hash_text(c), have = j.value("case_hash", "");
+    if (have != want && have != hash_text(legacy_case_hash(c)))
       throw std::runtime_error(result_path + ": result of " +
                                (have.empty() ? std::string("an older gp_dem without a case hash") : "another case (hash " + have + ")") +
                                ", not of this case (hash " + want + "): delete it to rerun");
     std::string st;
-    if (!read_result_g(result_path, r.omega.g, r.omega.g_se, r.chi, st))
+    if (!result_g(j, r.omega.g, r.omega.g_se, r.chi, st))
       throw std::runtime_error(result_path + ": unreadable result file (delete it to rerun)");
     r.status = st;
     if (!quiet) std::fprintf(stderr, "%s: already done (g = %.4f)\n", result_path.c_str(), r.omega.g);
