@@ -13,6 +13,7 @@
 
 #include "dem/case_file.hpp"
 #include "dem/grain.hpp"
+#include "dem/liquid.hpp"
 #include "dem/measure.hpp"
 #include "dem/run.hpp"
 #include "dem/system.hpp"
@@ -36,6 +37,18 @@ void cmd_shape(const Case& c) {
                 "contact_volume/envelope=%.4f +- %.4f\n",
                 t.bounding_radius, t.l_env / 2, t.sphere_inset, protrusion, gv.ratio, gv.se, cv.ratio, cv.se);
   }
+}
+
+// The case's dimensionless groups and the fluid they resolve to, as key = value lines (what a
+// sweep generator needs to scale a case's numerical inputs to its Stokes number).
+void cmd_groups(const Case& c) {
+  if (!grainpack::dem::has_liquid(c)) throw std::runtime_error("the case has no liquid (fluid = none): no groups");
+  const auto gr = grainpack::dem::case_groups(c);
+  const double volume = std::numbers::pi / 6 * c.d_env_m * c.d_env_m * c.d_env_m;  // envelope, m3
+  std::printf("stokes_number = %.10g\ndensity_ratio = %.10g\nreynolds = %.10g\nv_sed_m_s = %.10g\nv_sed_from = %s\n"
+              "fluid_density_kg_m3 = %.10g\nfluid_viscosity_pa_s = %.10g\nbuoyant_weight_n = %.10g\n",
+              gr.stokes, gr.density_ratio, gr.re, gr.v_sed, gr.free_fall ? "free_fall" : "settling", c.fluid_density_kg_m3,
+              c.fluid_viscosity_pa_s, (c.density_kg_m3 - c.fluid_density_kg_m3) * volume * c.gravity_m_s2);
 }
 
 void cmd_lammps_data(const Case& c, const std::string& case_path, const std::string& out) {
@@ -140,6 +153,9 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "output prefix (default: the case file without its extension)");
   auto* shape = app.add_subcommand("shape", "print the grain template (spheres, chi, inertia, contact volume)");
   shape->add_option("case", case_path, "case file")->required()->check(CLI::ExistingFile);
+  auto* groups = app.add_subcommand("groups", "print the case's groups (St by Eq. 9, density ratio, Re, settling "
+                                             "speed) and the fluid they resolve to");
+  groups->add_option("case", case_path, "case file")->required()->check(CLI::ExistingFile);
   auto* lammps = app.add_subcommand("lammps-data", "the initial state as a LAMMPS data file (atom_style sphere, a "
                                                    "Molecules column for clumps: shared/peers/lammps decks)");
   lammps->add_option("case", case_path, "case file")->required()->check(CLI::ExistingFile);
@@ -157,6 +173,8 @@ int main(int argc, char** argv) {
       grainpack::dem::run_case(c);
     } else if (*shape) {
       cmd_shape(c);
+    } else if (*groups) {
+      cmd_groups(c);
     } else if (*lammps) {
       cmd_lammps_data(c, case_path, out);
     } else {

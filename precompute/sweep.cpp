@@ -36,8 +36,10 @@ namespace {
 struct Sweep {
   std::string path, base_text, out_dir, table_path;
   int replicas = 1;
-  std::vector<std::string> shapes;     // override lines "k=v k=v"
-  std::vector<double> drag_times;      // one St node per drag time
+  std::string family;                  // dendritic | globular, written to the table header
+  std::vector<std::string> shapes;     // override lines "k=v k=v": the chi axis
+  std::vector<double> drag_times;      // one St node per drag time (liquid-free model)
+  std::vector<std::string> st_nodes;   // or one St node per override line (liquid model)
   double extent_lo = -3, extent_hi = 1;  // log10 St extent when there is one St node
 };
 
@@ -80,6 +82,11 @@ Sweep read_sweep(const std::string& path) {
       s.replicas = r;
     }
     else if (k == "vary") s.shapes.push_back(v);
+    else if (k == "st_node") s.st_nodes.push_back(v);
+    else if (k == "family") {
+      if (v != "dendritic" && v != "globular") bad("must be dendritic or globular");
+      s.family = v;
+    }
     else if (k == "drag_times_s") {
       std::istringstream ds(v);
       double d;
@@ -87,10 +94,11 @@ Sweep read_sweep(const std::string& path) {
     } else if (k == "log10_st_extent") {
       std::istringstream ds(v);
       if (!(ds >> s.extent_lo >> s.extent_hi) || s.extent_lo > s.extent_hi) bad("need 'lo hi'");
-    } else bad("unknown key (base, out_dir, table, replicas, vary, drag_times_s, log10_st_extent)");
+    } else bad("unknown key (base, out_dir, table, family, replicas, vary, st_node, drag_times_s, log10_st_extent)");
   }
   if (s.base_text.empty() || s.out_dir.empty() || s.shapes.empty()) throw std::runtime_error(path + ": needs base, out_dir and vary");
-  if (s.drag_times.empty()) s.drag_times.push_back(-1);  // the base case's own drag time
+  if (!s.st_nodes.empty() && !s.drag_times.empty()) throw std::runtime_error(path + ": give the St axis by st_node or by drag_times_s, not both");
+  if (s.st_nodes.empty() && s.drag_times.empty()) s.drag_times.push_back(-1);  // the base case's own drag time
   return s;
 }
 
@@ -122,33 +130,59 @@ std::string override_keys(std::string text, const std::map<std::string, std::str
   return out;
 }
 
+// "k=v k=v" override tokens; tag: the values joined by '_'.
+std::map<std::string, std::string> overrides_of(const Sweep& s, const std::string& line, std::string* tag) {
+  std::map<std::string, std::string> kv;
+  std::istringstream vs(line);
+  std::string tok, named;
+  while (vs >> tok) {
+    const auto eq = tok.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::runtime_error(s.path + ": vary and st_node need key=value tokens, got '" + tok + "'");
+    const std::string k = tok.substr(0, eq);
+    std::string v = tok.substr(eq + 1);
+    if (k == "name") {  // the jobs' name part, not a case key
+      if (v.empty() || v.find_first_of("/\\") != std::string::npos) throw std::runtime_error(s.path + ": bad name '" + v + "'");
+      named = v;
+      continue;
+    }
+    if (tag) *tag += (tag->empty() ? "" : "_") + v;
+    std::replace(v.begin(), v.end(), ',', ' ');  // omega_d=2.5,7.5,... : a list value
+    kv[k] = v;
+  }
+  if (tag && !named.empty()) *tag = named;
+  return kv;
+}
+
+std::size_t n_st(const Sweep& s) { return s.st_nodes.empty() ? s.drag_times.size() : s.st_nodes.size(); }
+
 std::vector<Job> jobs_of(const Sweep& s) {
   std::vector<Job> jobs;
-  // Replica-major order, so that a partial sweep already covers every node once.
   std::vector<std::map<std::string, std::string>> kvs;
   std::vector<std::string> tags;
   for (const auto& line : s.shapes) {
-    std::map<std::string, std::string> kv;
-    std::istringstream vs(line);
-    std::string tok, tag;
-    while (vs >> tok) {
-      const auto eq = tok.find('=');
-      if (eq == std::string::npos) throw std::runtime_error(s.path + ": vary needs key=value tokens, got '" + tok + "'");
-      kv[tok.substr(0, eq)] = tok.substr(eq + 1);
-      tag += (tag.empty() ? "" : "_") + tok.substr(eq + 1);
-    }
-    kvs.push_back(kv);
+    std::string tag;
+    kvs.push_back(overrides_of(s, line, &tag));
     tags.push_back(tag);
   }
+  // Replica-major order, so that a partial sweep already covers every node once; within a
+  // replica, St node by St node in the sweep file's order.
   for (int r = 1; r <= s.replicas; ++r)
-    for (std::size_t a = 0; a < kvs.size(); ++a)
-      for (std::size_t b = 0; b < s.drag_times.size(); ++b) {
+    for (std::size_t b = 0; b < n_st(s); ++b)
+      for (std::size_t a = 0; a < kvs.size(); ++a) {
         auto all = kvs[a];
-        if (s.drag_times[b] > 0) all["drag_time_s"] = std::to_string(s.drag_times[b]);
+        std::string st_tag;
+        if (!s.st_nodes.empty()) {
+          std::string node;
+          for (const auto& [k, v] : overrides_of(s, s.st_nodes[b], &node)) all[k] = v;
+          st_tag = "_" + node;
+        } else {
+          if (s.drag_times[b] > 0) all["drag_time_s"] = std::to_string(s.drag_times[b]);
+          st_tag = "_tau" + std::to_string(b);
+        }
         all["seed"] = std::to_string(r);
         all["vtk"] = "false";
         Job j;
-        j.name = tags[a] + "_tau" + std::to_string(b) + "_s" + std::to_string(r);
+        j.name = tags[a] + st_tag + "_s" + std::to_string(r);
         j.text = override_keys(s.base_text, all);
         j.shape = static_cast<int>(a);
         j.st = static_cast<int>(b);
@@ -173,24 +207,48 @@ double st_of(const dem::Case& c) {
   return 2.0 * c.gravity_m_s2 * c.drag_time_s * c.drag_time_s / c.d_env_m;
 }
 
+// A run counts when it stopped at rest, or at its time limit with at most this fraction of its
+// grains still moving (rattlers that never sleep; the same rule as scripts/experiments_csv.py).
+constexpr double kMaxAwakeAtTimeLimit = 0.05;
+
 void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string& command) {
-  const std::size_t ns = s.drag_times.size(), na = s.shapes.size();
-  std::vector<double> chi(na, -1), lst(ns, 0);
-  std::vector<std::vector<double>> g(na * ns);
-  std::string seeds;
+  const std::size_t ns = n_st(s), na = s.shapes.size();
+  std::vector<double> chi(na, -1), lst_raw(ns, NAN);
+  std::vector<std::vector<double>> g_raw(na * ns);
+  bool liquid = false;
   for (const auto& j : jobs) {
     const dem::Case c = case_of(s, j);
-    double gv, se, ch;
+    double gv, se, ch, awake = 0;
     std::string status;
-    if (!dem::read_result_g(c.output_prefix + ".result.json", gv, se, ch, status)) continue;
-    if (status != "equilibrium" && status != "omega_equilibrium") {
-      std::fprintf(stderr, "skipping %s: status %s\n", j.name.c_str(), status.c_str());
+    if (!dem::read_result_g(c.output_prefix + ".result.json", gv, se, ch, status, &awake)) continue;
+    const bool at_rest = status == "equilibrium" || status == "omega_equilibrium";
+    if (!at_rest && !(status == "time_limit" && awake <= kMaxAwakeAtTimeLimit)) {
+      std::fprintf(stderr, "skipping %s: status %s with %.1f %% of the grains awake\n", j.name.c_str(), status.c_str(), 100 * awake);
       continue;
     }
+    liquid = dem::has_liquid(c);
     chi[j.shape] = ch;
-    lst[j.st] = std::log10(st_of(c));
-    g[j.shape * ns + j.st].push_back(gv);
+    const double l = std::log10(st_of(c));
+    if (std::isfinite(lst_raw[j.st]) && std::abs(lst_raw[j.st] - l) > 1e-6)
+      throw std::runtime_error("St node " + std::to_string(j.st) + " has St = " + std::to_string(std::pow(10, lst_raw[j.st])) +
+                               " for one shape and " + std::to_string(std::pow(10, l)) + " for '" + s.shapes[j.shape] +
+                               "': a table node needs one St for every shape (give it by stokes_number)");
+    lst_raw[j.st] = l;
+    g_raw[j.shape * ns + j.st].push_back(gv);
   }
+  // St nodes in increasing St (the sweep file may list them in any order).
+  std::vector<std::size_t> st_order(ns);
+  for (std::size_t b = 0; b < ns; ++b) st_order[b] = b;
+  for (std::size_t b = 0; b < ns; ++b)
+    if (!std::isfinite(lst_raw[b])) throw std::runtime_error("no finished result at St node " + std::to_string(b));
+  std::sort(st_order.begin(), st_order.end(), [&](auto x, auto y) { return lst_raw[x] < lst_raw[y]; });
+  std::vector<double> lst(ns);
+  std::vector<std::vector<double>> g(na * ns);
+  for (std::size_t a = 0; a < na; ++a)
+    for (std::size_t b = 0; b < ns; ++b) {
+      lst[b] = lst_raw[st_order[b]];
+      g[a * ns + b] = g_raw[a * ns + st_order[b]];
+    }
   // Order the shapes by chi; every node needs at least one finished replica.
   std::vector<std::size_t> order;
   for (std::size_t a = 0; a < na; ++a) order.push_back(a);
@@ -226,16 +284,27 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  t.meta = {{"quantity", "g: envelope packing fraction of the sedimented bed [-], Voronoi, Eq. (10) in Omega"},
-            {"axes", "chi = d_env/l_env (linear); log10_st = log10 of St = 2 g tau^2 / d_env of the DEM's Stokes drag"},
-            {"source", "DEM: gp_dem (libgrainpack precompute), frictionless clumped spheres, Kelvin-Voigt contacts at critical damping, background Stokes drag; the paper's low-St protocol (Olmedilla et al., PRE 97, 012910, 2018)"},
-            {"g_std", "sample standard deviation over replicas (different seeds); n_runs = replica count"},
+  t.meta = {{"quantity", "g: envelope packing fraction of the sedimented bed [-], Voronoi, Eq. (10) in Omega"}};
+  if (!s.family.empty()) t.meta.push_back({"family", s.family});
+  if (liquid) {
+    t.meta.push_back({"axes", "chi = d_env/l_env (linear); log10_st = log10 of Eq. (9)'s St on each run's own grain and fluid (single-grain settling speed, or the free-fall speed with release = free_fall)"});
+    t.meta.push_back({"source", "DEM: gp_dem (libgrainpack precompute), frictional clumped spheres settling in a liquid (buoyancy, added mass, Appendix A drag relative to the slab-mean liquid, hindered settling, wet restitution), friction and dry restitution calibrated on the sphere experiments of Olmedilla et al., PRE 97, 012910 (2018) (docs/validation.md sections 9-10)"});
+  } else {
+    t.meta.push_back({"axes", "chi = d_env/l_env (linear); log10_st = log10 of St = 2 g tau^2 / d_env of the DEM's Stokes drag"});
+    t.meta.push_back({"source", "DEM: gp_dem (libgrainpack precompute), frictionless clumped spheres, Kelvin-Voigt contacts at critical damping, background Stokes drag; the paper's low-St protocol (Olmedilla et al., PRE 97, 012910, 2018)"});
+  }
+  t.meta.push_back({"g_std", "sample standard deviation over replicas (different seeds); n_runs = replica count; runs stopped at rest, or at their time limit with at most 5 % of the grains awake"});
+  std::string nodes;
+  for (std::size_t b : st_order) nodes += (nodes.empty() ? "" : "; ") + (s.st_nodes.empty() ? std::string("base") : s.st_nodes[b]);
+  const std::vector<std::pair<std::string, std::string>> rest = {
             {"shapes", shapes},
+            {"st_nodes", nodes},
             {"seeds", "1.." + std::to_string(s.replicas)},
             {"dem_base_case", base},
             {"producer", std::string("gp_sweep, libgrainpack ") + GP_VERSION_STRING + " git " + GRAINPACK_GIT_DESCRIBE},
             {"command", command},
             {"date", date}};
+  t.meta.insert(t.meta.end(), rest.begin(), rest.end());
   if (ns == 1) t.meta.push_back({"st_dependence", "one St node: the table is flat in St over log10_st_extent (the paper: weak St dependence at low St)"});
   detail::write_table_file(s.table_path, t);
   std::printf("wrote %s: %zu chi x %zu St nodes\n", s.table_path.c_str(), na, ns);
@@ -257,8 +326,16 @@ int main(int argc, char** argv) {
   std::string sweep_path;
   for (const auto& [name, what] : {std::pair<const char*, const char*>{"run", "run the jobs not yet done, then write the table"},
                                    {"table", "write the table from the finished results"},
-                                   {"list", "list the jobs"}})
+                                   {"list", "list the jobs and their state (done, started, to do)"}})
     app.add_subcommand(name, what)->add_option("sweep", sweep_path, "sweep file")->required()->check(CLI::ExistingFile);
+  std::string job_name;
+  auto* case_cmd = app.add_subcommand("case", "print one job's case file (to inspect it, or to run it alone with gp_dem)");
+  case_cmd->add_option("sweep", sweep_path, "sweep file")->required()->check(CLI::ExistingFile);
+  case_cmd->add_option("job", job_name, "job name (gp_sweep list)")->required();
+  std::vector<std::string> only;
+  app.get_subcommand("run")->add_option("--only", only, "run only the jobs whose name contains one of these (repeatable); "
+                                                        "the table is written once every job is done");
+  app.get_subcommand("list")->add_option("--only", only, "list only the jobs whose name contains one of these");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -270,11 +347,35 @@ int main(int argc, char** argv) {
   }
   try {
     const Sweep s = read_sweep(sweep_path);
-    const auto jobs = jobs_of(s);
+    const auto all_jobs = jobs_of(s);
+    std::vector<Job> jobs;
+    for (const auto& j : all_jobs)
+      if (only.empty() || std::any_of(only.begin(), only.end(), [&](const std::string& o) { return j.name.find(o) != std::string::npos; }))
+        jobs.push_back(j);
     fs::create_directories(s.out_dir);
     const std::string cmd = app.get_subcommands().front()->get_name();
-    if (cmd == "list" && rank == 0)
-      for (const auto& j : jobs) std::printf("%s\n", j.name.c_str());
+    if (cmd == "case" && rank == 0) {
+      const auto it = std::find_if(all_jobs.begin(), all_jobs.end(), [&](const Job& j) { return j.name == job_name; });
+      if (it == all_jobs.end()) throw std::runtime_error(sweep_path + ": no job named '" + job_name + "' (gp_sweep list)");
+      case_of(s, *it);  // the text parses
+      std::printf("%s", it->text.c_str());
+    }
+    if (cmd == "list" && rank == 0) {
+      // Each job with its state: done (g and status), started (a checkpoint), or to do.
+      int done = 0;
+      for (const auto& j : jobs) {
+        const dem::Case c = case_of(s, j);
+        double gv, se, ch;
+        std::string status;
+        if (dem::read_result_g(c.output_prefix + ".result.json", gv, se, ch, status)) {
+          std::printf("%-40s done  g = %.4f  %s\n", j.name.c_str(), gv, status.c_str());
+          ++done;
+        } else {
+          std::printf("%-40s %s\n", j.name.c_str(), fs::exists(c.output_prefix + ".ckpt") ? "started" : "to do");
+        }
+      }
+      std::printf("%d of %zu jobs done\n", done, jobs.size());
+    }
     if (cmd == "run") {
       // A job that stops on an error (a blow-up, a failed placement) is reported and skipped;
       // the others still run, and the sweep exits non-zero at the end.
@@ -299,8 +400,15 @@ int main(int argc, char** argv) {
       MPI_Barrier(MPI_COMM_WORLD);
 #endif
     }
-    if ((cmd == "table" || (cmd == "run" && !s.table_path.empty())) && rank == 0)
-      make_table(s, jobs, std::string("gp_sweep run ") + sweep_path);
+    if (cmd == "table" && s.table_path.empty()) throw std::runtime_error(sweep_path + ": no table key: nothing to write");
+    if ((cmd == "table" || (cmd == "run" && !s.table_path.empty())) && rank == 0) {
+      int left = 0;
+      for (const auto& j : all_jobs) left += !fs::exists(case_of(s, j).output_prefix + ".result.json");
+      if (cmd == "run" && left > 0)
+        std::fprintf(stderr, "table not written: %d of %zu jobs of the sweep to do\n", left, all_jobs.size());
+      else
+        make_table(s, all_jobs, std::string("gp_sweep table ") + sweep_path);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gp_sweep: %s\n", e.what());
     rc = 1;

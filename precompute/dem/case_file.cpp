@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -87,6 +88,50 @@ using Setter = std::function<void(const Ctx&)>;
 
 namespace {
 
+// The fill region from fill_fraction, and the numerical inputs given as auto, scaled to the
+// impact speed v of the case's groups. The rules reproduce the hand-set values of the validated
+// experiment cases (precompute/cases/experiments/make_case.sh, docs/validation.md section 9):
+//   kn = max(kn_static_ratio W' / d, kn_impact_n_m (v / 3.13 m/s)^2)
+//   sleep speed = min(0.004 v, 2 mm/s), wake speed = min(0.02 v, 2 cm/s)
+//   max_time = max(10 s, 2 T), T = the time a suspension at the fill fraction phi takes to
+//   deliver the grains at the Richardson-Zaki flux phi (1 - phi)^4.65 v.
+template <class Given, class At>
+void resolve_auto(Case& cs, const Given& given, const At& at) {
+  const double volume = std::numbers::pi / 6 * cs.d_env_m * cs.d_env_m * cs.d_env_m;
+  const double area = cs.domain_m[0] * cs.domain_m[1], column = cs.n_grains * volume / area;  // m of solid
+  if (cs.fill_fraction > 0) {
+    if (given("fill_height_m")) at("fill_height_m").fail("give fill_height_m or fill_fraction, not both");
+    cs.fill_height_m = column / cs.fill_fraction;
+    if (cs.fill_height_m > cs.domain_m[2])
+      at("fill_fraction").fail("needs a fill region " + std::to_string(cs.fill_height_m) + " m tall, above the domain's height");
+  }
+  if (cs.trace_every_auto && !cs.max_time_auto) at("trace_every_s").fail("auto (a hundredth of max_time_s) needs max_time_s = auto");
+  const bool any = cs.kn_auto || cs.sleep_speed_auto || cs.wake_speed_auto || cs.max_time_auto;
+  for (const char* k : {"kn_static_ratio", "kn_impact_n_m"})
+    if (given(k) && !cs.kn_auto) at(k).fail("applies only with kn_n_m = auto");
+  if (!any) return;
+  const char* first = cs.kn_auto ? "kn_n_m" : cs.sleep_speed_auto ? "sleep_speed_m_s" : cs.wake_speed_auto ? "wake_speed_m_s" : "max_time_s";
+  if (cs.fluid == "none") at(first).fail("auto scales to the liquid's settling speed: it needs a liquid (set fluid)");
+  const double v = case_groups(cs).v_sed;
+  if (cs.kn_auto) {
+    if (!given("kn_impact_n_m")) at("kn_n_m").fail("kn_n_m = auto needs kn_impact_n_m (the stiffness at a 3.13 m/s impact)");
+    const double w = (cs.density_kg_m3 - cs.fluid_density_kg_m3) * volume * cs.gravity_m_s2;
+    cs.kn_n_m = std::max(cs.kn_static_ratio * w / cs.d_env_m, cs.kn_impact_n_m * (v / 3.13) * (v / 3.13));
+  }
+  if (cs.sleep_speed_auto) cs.sleep_speed_m_s = std::min(0.004 * v, 2e-3);
+  if (cs.wake_speed_auto) cs.wake_speed_m_s = std::min(0.02 * v, 2e-2);
+  if (cs.max_time_auto) {
+    const double top = cs.fill_height_m > 0 ? std::min(cs.fill_height_m, cs.domain_m[2]) : cs.domain_m[2];
+    const double phi = column / top;
+    cs.max_time_s = std::max(10.0, 2.0 * column / (phi * std::pow(1 - phi, 4.65) * v));
+    if (cs.trace_every_auto) cs.trace_every_s = cs.max_time_s / 100;
+  }
+}
+
+}  // namespace
+
+namespace {
+
 // The case file's keys and what each sets in cs.
 std::map<std::string, Setter> setters(Case& cs) {
   return {
@@ -115,7 +160,10 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"domain_m", [&](const Ctx& c) { cs.domain_m = numbers<3>(c); for (double v : cs.domain_m) if (!(v > 0)) c.fail("sizes must be > 0"); }},
       {"seed", [&](const Ctx& c) { cs.seed = static_cast<std::uint64_t>(integer(c, 0)); }},
       {"fill_height_m", [&](const Ctx& c) { cs.fill_height_m = nonneg(c); }},
-      {"kn_n_m", [&](const Ctx& c) { cs.kn_n_m = positive(c); }},
+      {"fill_fraction", [&](const Ctx& c) { cs.fill_fraction = positive(c); if (cs.fill_fraction >= 0.38) c.fail("must be below 0.38 (random sequential addition jams)"); }},
+      {"kn_n_m", [&](const Ctx& c) { cs.kn_auto = c.value == "auto"; if (!cs.kn_auto) cs.kn_n_m = positive(c); }},
+      {"kn_static_ratio", [&](const Ctx& c) { cs.kn_static_ratio = positive(c); }},
+      {"kn_impact_n_m", [&](const Ctx& c) { cs.kn_impact_n_m = positive(c); }},
       {"wall_stiffness_ratio", [&](const Ctx& c) { cs.wall_stiffness_ratio = positive(c); }},
       {"restitution", [&](const Ctx& c) { cs.restitution = nonneg(c); if (cs.restitution >= 1) c.fail("must be in [0, 1)"); }},
       {"friction", [&](const Ctx& c) { cs.friction = nonneg(c); }},
@@ -128,11 +176,11 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"max_overlap_fraction", [&](const Ctx& c) { cs.max_overlap_fraction = positive(c); }},
       {"list_skin", [&](const Ctx& c) { cs.list_skin = positive(c); if (cs.list_skin > 2) c.fail("must be <= 2 (the template's cell query reaches 4 sphere radii)"); }},
       {"sleep", [&](const Ctx& c) { cs.sleep = boolean(c); }},
-      {"sleep_speed_m_s", [&](const Ctx& c) { cs.sleep_speed_m_s = positive(c); }},
+      {"sleep_speed_m_s", [&](const Ctx& c) { cs.sleep_speed_auto = c.value == "auto"; if (!cs.sleep_speed_auto) cs.sleep_speed_m_s = positive(c); }},
       {"sleep_force_fraction", [&](const Ctx& c) { cs.sleep_force_fraction = positive(c); }},
       {"sleep_steps", [&](const Ctx& c) { cs.sleep_steps = integer(c, 1); }},
-      {"wake_speed_m_s", [&](const Ctx& c) { cs.wake_speed_m_s = positive(c); }},
-      {"max_time_s", [&](const Ctx& c) { cs.max_time_s = positive(c); }},
+      {"wake_speed_m_s", [&](const Ctx& c) { cs.wake_speed_auto = c.value == "auto"; if (!cs.wake_speed_auto) cs.wake_speed_m_s = positive(c); }},
+      {"max_time_s", [&](const Ctx& c) { cs.max_time_auto = c.value == "auto"; if (!cs.max_time_auto) cs.max_time_s = positive(c); }},
       {"stop_scope", [&](const Ctx& c) {
          if (c.value != "all" && c.value != "omega") c.fail("must be all or omega");
          cs.stop_scope = c.value; }},
@@ -144,7 +192,7 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"checkpoint_wall_s", [&](const Ctx& c) { cs.checkpoint_wall_s = positive(c); }},
       {"vtk", [&](const Ctx& c) { cs.vtk = boolean(c); }},
       {"progress_wall_s", [&](const Ctx& c) { cs.progress_wall_s = positive(c); }},
-      {"trace_every_s", [&](const Ctx& c) { cs.trace_every_s = nonneg(c); }},
+      {"trace_every_s", [&](const Ctx& c) { cs.trace_every_auto = c.value == "auto"; if (!cs.trace_every_auto) cs.trace_every_s = nonneg(c); }},
       {"fluid", [&](const Ctx& c) {
          static const std::set<std::string> ok = {"none", "glycerol", "glycerol_water", "water", "air", "custom", "groups"};
          if (!ok.count(c.value)) c.fail("unknown fluid (none, glycerol, glycerol_water, water, air, custom, groups)");
@@ -281,6 +329,7 @@ Case parse_case(const std::string& text, const std::string& name) {
     }
   }
   if (given("release_drop_m") && cs.release != "free_fall") at("release_drop_m").fail("applies only with release = free_fall");
+  resolve_auto(cs, given, at);
   const auto& o = cs.omega_m;
   if (!(o[0] < o[1] && o[2] < o[3] && o[4] < o[5])) {
     Ctx w{name, line, "omega", ""};

@@ -28,6 +28,12 @@ struct Case {
   std::array<double, 3> domain_m = {0.084, 0.084, 0.5};
   std::uint64_t seed = 1;
   double fill_height_m = 0;        // RSA region top (0 = the whole domain height)
+  double fill_fraction = 0;        // > 0: the fill region's height is set so its envelope fraction is this
+  // Numerical inputs scaled to the case's own impact speed v (the groups' settling or free-fall
+  // speed, docs/dem_case_format.md "auto"): kn_n_m, sleep/wake speeds and max_time_s given as auto.
+  bool kn_auto = false, sleep_speed_auto = false, wake_speed_auto = false, max_time_auto = false, trace_every_auto = false;
+  double kn_static_ratio = 5000;   // auto kn: a resting grain compresses a contact by d / this ...
+  double kn_impact_n_m = 0;        // ... or kn = this (v / 3.13 m/s)^2, the larger
   // contact model
   double kn_n_m = 2000;            // sphere-sphere normal stiffness
   double wall_stiffness_ratio = 0.5;  // semirigid walls: k_wall = ratio * kn

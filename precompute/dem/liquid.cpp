@@ -71,7 +71,14 @@ void resolve_liquid(Case& c) {
   if (c.fluid == "none") return;
   if (c.fluid == "groups") {
     c.fluid_density_kg_m3 = c.density_ratio * c.density_kg_m3;
-    c.fluid_viscosity_pa_s = viscosity_for_stokes(c.stokes_number, c.density_kg_m3, c.fluid_density_kg_m3, c.d_env_m, c.gravity_m_s2);
+    if (c.release == "free_fall") {
+      // St of the impact after the fall (Eq. A2's speed, as case_groups reports it): Eq. 9 solved
+      // for the viscosity directly.
+      const double v = grainpack::detail::free_fall_velocity(c.gravity_m_s2, c.release_drop_m);
+      c.fluid_viscosity_pa_s = c.density_kg_m3 * c.d_env_m * v / (9.0 * c.stokes_number);
+    } else {
+      c.fluid_viscosity_pa_s = viscosity_for_stokes(c.stokes_number, c.density_kg_m3, c.fluid_density_kg_m3, c.d_env_m, c.gravity_m_s2);
+    }
   } else if (c.fluid != "custom") {
     const FluidProperties f = fluid_preset(c.fluid);
     c.fluid_density_kg_m3 = f.density_kg_m3;

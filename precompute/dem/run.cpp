@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -219,8 +220,18 @@ bool result_g(const nlohmann::json& j, double& g, double& g_se, double& chi, std
 }
 }  // namespace
 
-bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status) {
-  return std::filesystem::exists(path) && result_g(read_result_json(path), g, g_se, chi, status);
+bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status, double* awake_fraction) {
+  if (!std::filesystem::exists(path)) return false;
+  const nlohmann::json j = read_result_json(path);
+  if (awake_fraction) {
+    // grains still moving at the stop over all grains (0 when the file does not say)
+    const int awake = j.contains("run") ? j["run"].value("awake_at_stop", 0) : 0;
+    const auto& in = j.contains("resolved_inputs") ? j["resolved_inputs"] : j.value("inputs", nlohmann::json::object());
+    const std::string n = in.contains("n_grains") && in["n_grains"].is_string() ? in["n_grains"].get<std::string>() : "0";
+    const double n_grains = std::atof(n.c_str());
+    *awake_fraction = n_grains > 0 ? awake / n_grains : 0;
+  }
+  return result_g(j, g, g_se, chi, status);
 }
 
 RunResult run_case(const Case& c, bool quiet) {

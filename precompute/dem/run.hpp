@@ -42,7 +42,9 @@ bool region_settled(const System& sys, double z_stop);
 // If the result file already exists it is read back instead of rerunning (resumable sweeps).
 RunResult run_case(const Case& c, bool quiet = false);
 // Reads g and its standard error from a result file (used by the table maker).
-bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status);
+// awake_fraction (if given): the grains still moving at the stop, over all grains.
+bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status,
+                   double* awake_fraction = nullptr);
 
 }  // namespace grainpack::dem
 

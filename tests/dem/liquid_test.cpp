@@ -208,6 +208,63 @@ TEST(GroupsTest, CaseByGroupsEqualsCaseInPhysicalUnits) {
   EXPECT_NEAR(grp.fluid_density_kg_m3 / 1262, 1.0, 1e-5);
 }
 
+TEST(GroupsTest, FreeFallCaseByGroupsEqualsAirCase) {
+  // Air with a 0.5 m free fall: St is that of the impact speed (Eq. A2), so the groups give back
+  // air's viscosity and density.
+  const std::string grain = "shape = sphere\nn_grains = 10\ndomain_m = 0.1 0.1 0.1\nd_env_m = 5.92e-3\ndensity_kg_m3 = 1391\n"
+                            "release = free_fall\nrelease_drop_m = 0.5\n";
+  const Case phys = parse_case(grain + "fluid = air\n", "p.case");
+  const Groups gp = case_groups(phys);
+  ASSERT_TRUE(gp.free_fall);
+  char groups[160];
+  std::snprintf(groups, sizeof groups, "stokes_number = %.17g\ndensity_ratio = %.17g\n", gp.stokes, gp.density_ratio);
+  const Case grp = parse_case(grain + "fluid = groups\n" + groups, "g.case");
+  EXPECT_NEAR(grp.fluid_viscosity_pa_s / 0.018e-3, 1.0, 1e-9);
+  EXPECT_NEAR(grp.fluid_density_kg_m3 / 1.2, 1.0, 1e-9);
+  EXPECT_NEAR(case_groups(grp).stokes / gp.stokes, 1.0, 1e-12);
+}
+
+TEST(GroupsTest, AutoNumericsReproduceTheValidatedGlycerolCase) {
+  // The glycerol dendrite case of docs/validation.md section 9 set its numerics by hand
+  // (make_case.sh): kn = 5000 W'/d = 338 N/m, sleep 2e-5 and wake 1e-4 m/s, 300 s. The auto rules
+  // give the same stiffness exactly and speeds and time limit within a factor 1.3 of those.
+  const std::string grain = "shape = dendrite\ntheta_deg = 45\nn_spheres = 60\nn_grains = 500\nd_env_m = 7.7e-3\n"
+                            "density_kg_m3 = 1484\ndomain_m = 0.077 0.077 0.3\nfluid = glycerol\n";
+  const Case c = parse_case(grain + "fill_fraction = 0.12\nkn_n_m = auto\nkn_impact_n_m = 4e5\nsleep_speed_m_s = auto\n"
+                                    "wake_speed_m_s = auto\nmax_time_s = auto\ntrace_every_s = auto\n", "a.case");
+  const double w = (1484 - 1262) * std::numbers::pi / 6 * std::pow(7.7e-3, 3) * 9.81;
+  EXPECT_NEAR(c.kn_n_m, 5000 * w / 7.7e-3, 1e-9 * c.kn_n_m);
+  EXPECT_NEAR(c.fill_height_m, 500 * std::numbers::pi / 6 * std::pow(7.7e-3, 3) / (0.077 * 0.077 * 0.12), 1e-12);
+  EXPECT_GT(c.sleep_speed_m_s, 2e-5 / 1.3);
+  EXPECT_LT(c.sleep_speed_m_s, 2e-5 * 1.3);
+  EXPECT_GT(c.wake_speed_m_s, 1e-4 / 1.3);
+  EXPECT_LT(c.wake_speed_m_s, 1e-4 * 1.3);
+  // The run ended at 60 s simulated: the limit must leave room, and not be a waste of 10x.
+  EXPECT_GT(c.max_time_s, 80);
+  EXPECT_LT(c.max_time_s, 300);
+  EXPECT_DOUBLE_EQ(c.trace_every_s, c.max_time_s / 100);
+  // In air after a 0.5 m fall, the impact criterion sets kn: 4e5 N/m at 3.13 m/s.
+  const Case air = parse_case("shape = dendrite\ntheta_deg = 45\nn_spheres = 60\nn_grains = 500\nd_env_m = 7.7e-3\n"
+                              "density_kg_m3 = 1484\ndomain_m = 0.077 0.077 0.3\nfluid = air\nrelease = free_fall\n"
+                              "release_drop_m = 0.5\nkn_n_m = auto\nkn_impact_n_m = 4e5\n", "b.case");
+  EXPECT_NEAR(air.kn_n_m, 4e5, 2e3);
+  // What auto needs is named.
+  auto error_of = [&](const std::string& text) {
+    try {
+      parse_case(text, "x.case");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of(grain + "kn_n_m = auto\n").find("kn_impact_n_m"), std::string::npos);
+  EXPECT_NE(error_of("shape = sphere\nn_grains = 10\ndomain_m = 0.1 0.1 0.1\nmax_time_s = auto\n").find("x.case:4: max_time_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(grain + "fill_fraction = 0.12\nfill_height_m = 0.1\n").find("not both"), std::string::npos);
+  EXPECT_NE(error_of(grain + "fill_fraction = 0.001\n").find("above the domain's height"), std::string::npos);
+  EXPECT_NE(error_of(grain + "trace_every_s = auto\n").find("needs max_time_s = auto"), std::string::npos);
+}
+
 TEST(GroupsTest, LiquidKeysAreCheckedAgainstTheFluid) {
   auto error_of = [](const std::string& text) {
     try {
