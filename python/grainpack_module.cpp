@@ -40,18 +40,25 @@ gp_range_policy range_of(const std::string& s) {
   throw py::value_error("range must be 'clamp' or 'error', not '" + s + "'");
 }
 
+gp_family family_of(const std::string& s) {
+  if (s == "any") return GP_FAMILY_ANY;
+  if (s == "dendritic") return GP_FAMILY_DENDRITIC;
+  if (s == "globular") return GP_FAMILY_GLOBULAR;
+  throw py::value_error("family must be 'any', 'dendritic' or 'globular', not '" + s + "'");
+}
+
 class Table {
  public:
   Table(gp_table* t, std::string scheme, std::string range) : t_(t, gp_table_close), scheme_(std::move(scheme)), range_(std::move(range)) {}
-  static Table builtin(const std::string& scheme, const std::string& range) {
+  static Table builtin(const std::string& scheme, const std::string& range, const std::string& family) {
     gp_table* t = nullptr;
-    check(gp_table_open_builtin(scheme_of(scheme), range_of(range), &t), "built-in table");
+    check(gp_table_open_builtin_family(family_of(family), scheme_of(scheme), range_of(range), &t), "built-in " + family + " table");
     return Table(t, scheme, range);
   }
-  static Table open(const std::string& path, const std::string& scheme, const std::string& range) {
+  static Table open(const std::string& path, const std::string& scheme, const std::string& range, const std::string& family) {
     gp_table* t = nullptr;
     char msg[1024] = {0};
-    const gp_status s = gp_table_open_file(path.c_str(), scheme_of(scheme), range_of(range), &t, msg, sizeof msg);
+    const gp_status s = gp_table_open_file_family(path.c_str(), family_of(family), scheme_of(scheme), range_of(range), &t, msg, sizeof msg);
     if (s < 0) throw Error(s, msg[0] ? msg : path + ": " + gp_status_string(s));
     return Table(t, scheme, range);
   }
@@ -121,6 +128,11 @@ class Table {
     return {nc, ns};
   }
   std::string provenance() const { return gp_table_provenance(t_.get()); }
+  std::string family() const {
+    gp_family f = GP_FAMILY_ANY;
+    check(gp_table_family(t_.get(), &f), "family");
+    return f == GP_FAMILY_DENDRITIC ? "dendritic" : f == GP_FAMILY_GLOBULAR ? "globular" : "any";
+  }
   std::string repr() const {
     const auto [nc, ns] = size();
     return "<grainpack.Table " + std::to_string(nc) + " chi x " + std::to_string(ns) + " St nodes, scheme=" + scheme_ +
@@ -211,8 +223,11 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(g, dg);
   }, py::arg("chi"), "(g, dg/dchi) of the paper's Eq. (11), a named correlation (no St dependence)");
   py::class_<Table>(m, "Table", "A packing-fraction table: the built-in one, or a file (docs/table_format.md)")
-      .def(py::init(&Table::open), py::arg("path"), py::arg("scheme") = "monotone", py::arg("range") = "clamp")
-      .def_static("builtin", &Table::builtin, py::arg("scheme") = "monotone", py::arg("range") = "clamp")
+      .def(py::init(&Table::open), py::arg("path"), py::arg("scheme") = "monotone", py::arg("range") = "clamp",
+           py::arg("family") = "any", "a table file; family='dendritic' or 'globular' refuses a file of the other family")
+      .def_static("builtin", &Table::builtin, py::arg("scheme") = "monotone", py::arg("range") = "clamp",
+                  py::arg("family") = "any", "the built-in table: the default (family='any') or a family's DEM table")
+      .def_property_readonly("family", &Table::family)
       .def("packing_fraction", &Table::packing_fraction, py::arg("chi"), py::arg("st"), py::arg("derivatives") = false,
            "g at (chi, St), numpy-broadcast; with derivatives=True, (g, dg/dchi, dg/dSt)")
       .def("std", &Table::std_of, py::arg("chi"), py::arg("st"), "(replica standard deviation, smallest replica count)")

@@ -7,10 +7,12 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in
 # The built-in table, regenerated whenever the table file changes.
 set(builtin_cpp ${PROJECT_BINARY_DIR}/src/builtin_table.cpp)
 add_custom_command(OUTPUT ${builtin_cpp}
-  COMMAND ${CMAKE_COMMAND} -DTABLE=${GRAINPACK_DEFAULT_TABLE} -DOUTPUT=${builtin_cpp}
+  COMMAND ${CMAKE_COMMAND} -DDEFAULT=${GRAINPACK_DEFAULT_TABLE} -DDENDRITIC=${GRAINPACK_DENDRITIC_TABLE}
+          -DGLOBULAR=${GRAINPACK_GLOBULAR_TABLE} -DOUTPUT=${builtin_cpp}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_table.cmake
-  DEPENDS ${GRAINPACK_DEFAULT_TABLE} ${PROJECT_SOURCE_DIR}/cmake/embed_table.cmake
-  COMMENT "Embedding ${GRAINPACK_DEFAULT_TABLE}")
+  DEPENDS ${GRAINPACK_DEFAULT_TABLE} ${GRAINPACK_DENDRITIC_TABLE} ${GRAINPACK_GLOBULAR_TABLE}
+          ${PROJECT_SOURCE_DIR}/cmake/embed_table.cmake
+  COMMENT "Embedding the built-in tables")
 
 # Internal C++ core: linked statically by the tools, tests and the DEM (which use the C++
 # internals); the installed library exports the C API only.

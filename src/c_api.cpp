@@ -114,6 +114,15 @@ bool policy_ok(gp_range_policy p) {
   return v == GP_RANGE_ERROR || v == GP_RANGE_CLAMP;
 }
 
+bool family_from(gp_family f, gd::Family& out) {
+  const int v = static_cast<int>(f);
+  if (v == GP_FAMILY_ANY) out = gd::Family::any;
+  else if (v == GP_FAMILY_DENDRITIC) out = gd::Family::dendritic;
+  else if (v == GP_FAMILY_GLOBULAR) out = gd::Family::globular;
+  else return false;
+  return true;
+}
+
 template <class F>
 gp_status guarded(F&& f) noexcept {
   try {
@@ -148,6 +157,8 @@ const char* gp_status_string(gp_status s) {
     case GP_ERR_VERSION: return "error: unsupported table format version";
     case GP_ERR_ALLOC: return "error: out of memory";
     case GP_ERR_NO_SOLUTION: return "error: no solution exists for this input";
+    case GP_ERR_UNAVAILABLE: return "error: this build has no built-in table of that family";
+    case GP_ERR_FAMILY: return "error: the table is of another grain family";
     case GP_ERR_INTERNAL: return "error: internal error (a bug in libgrainpack)";
   }
   return "error: unknown status code";
@@ -251,30 +262,44 @@ gp_status gp_correlation_eq11(double chi, double* g, double* dg_dchi) {
   return GP_OK;
 }
 
-gp_status gp_table_open_builtin(gp_scheme scheme, gp_range_policy policy, gp_table** out) {
+gp_status gp_table_open_builtin_family(gp_family family, gp_scheme scheme, gp_range_policy policy, gp_table** out) {
   if (!out) return GP_ERR_NULL_ARG;
   gd::Interpolator::Scheme s;
-  if (!scheme_from(scheme, s) || !policy_ok(policy)) return GP_ERR_DOMAIN;
+  gd::Family f;
+  if (!scheme_from(scheme, s) || !policy_ok(policy) || !family_from(family, f)) return GP_ERR_DOMAIN;
+  const std::string_view text = gd::builtin_table_text(f);
+  if (text.empty()) return GP_ERR_UNAVAILABLE;
   return guarded([&] {
-    auto data = gd::parse_table(gd::builtin_table_text(), std::string(gd::builtin_table_name()));
+    auto data = gd::parse_table(text, std::string(gd::builtin_table_name(f)));
     *out = new gp_table(std::move(data), s, policy);
     return GP_OK;
   });
 }
 
-gp_status gp_table_open_file(const char* path, gp_scheme scheme, gp_range_policy policy,
-                             gp_table** out, char* errmsg, size_t errmsg_len) {
+gp_status gp_table_open_builtin(gp_scheme scheme, gp_range_policy policy, gp_table** out) {
+  return gp_table_open_builtin_family(GP_FAMILY_ANY, scheme, policy, out);
+}
+
+gp_status gp_table_open_file_family(const char* path, gp_family family, gp_scheme scheme, gp_range_policy policy,
+                                    gp_table** out, char* errmsg, size_t errmsg_len) {
   if (!path || !out) {
     copy_message(errmsg, errmsg_len, "gp_table_open_file: path and out must not be NULL");
     return GP_ERR_NULL_ARG;
   }
   gd::Interpolator::Scheme s;
-  if (!scheme_from(scheme, s) || !policy_ok(policy)) {
-    copy_message(errmsg, errmsg_len, "gp_table_open_file: unknown scheme or range policy");
+  gd::Family f;
+  if (!scheme_from(scheme, s) || !policy_ok(policy) || !family_from(family, f)) {
+    copy_message(errmsg, errmsg_len, "gp_table_open_file: unknown scheme, range policy or family");
     return GP_ERR_DOMAIN;
   }
   try {
-    *out = new gp_table(gd::read_table_file(path), s, policy);
+    gd::TableData data = gd::read_table_file(path);
+    if (f != gd::Family::any && data.family != f) {
+      const std::string why = std::string(path) + ": table of family " + gd::family_name(data.family) + ", not " + gd::family_name(f);
+      copy_message(errmsg, errmsg_len, why.c_str());
+      return GP_ERR_FAMILY;
+    }
+    *out = new gp_table(std::move(data), s, policy);
     copy_message(errmsg, errmsg_len, "");
     return GP_OK;
   } catch (const std::exception& e) {
@@ -283,6 +308,17 @@ gp_status gp_table_open_file(const char* path, gp_scheme scheme, gp_range_policy
   } catch (...) {
     return GP_ERR_INTERNAL;
   }
+}
+
+gp_status gp_table_open_file(const char* path, gp_scheme scheme, gp_range_policy policy, gp_table** out,
+                             char* errmsg, size_t errmsg_len) {
+  return gp_table_open_file_family(path, GP_FAMILY_ANY, scheme, policy, out, errmsg, errmsg_len);
+}
+
+gp_status gp_table_family(const gp_table* t, gp_family* family) {
+  if (!t || !family) return GP_ERR_NULL_ARG;
+  *family = static_cast<gp_family>(static_cast<int>(t->data.family));
+  return GP_OK;
 }
 
 void gp_table_close(gp_table* t) { delete t; }

@@ -75,13 +75,22 @@ std::string TableData::provenance() const {
   return out;
 }
 
+const char* family_name(Family f) {
+  switch (f) {
+    case Family::dendritic: return "dendritic";
+    case Family::globular: return "globular";
+    case Family::any: break;
+  }
+  return "any";
+}
+
 TableData parse_table(std::string_view text, const std::string& name) {
   TableData t;
   if (text.empty()) fail(name, 1, "empty file");
   // Binary or foreign data is named as such first, not by whatever defect comes to light next.
   constexpr std::string_view magic = "# grainpack-table v";
   if (text.substr(0, magic.size()) != magic)
-    fail(name, 1, "not a grainpack table (first line must be '# grainpack-table v1')");
+    fail(name, 1, "not a grainpack table (first line must be '# grainpack-table v1' or 'v2')");
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
     const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
     const std::size_t bol = text.rfind('\n', nul);
@@ -93,7 +102,8 @@ TableData parse_table(std::string_view text, const std::string& name) {
          "file does not end with a newline (truncated?)");
   std::vector<Row> rows;
   long declared_rows = -1;
-  bool have_extent = false, seen_columns = false;
+  bool have_extent = false, seen_columns = false, have_family = false;
+  int version = 0;
   std::size_t line_no = 0, pos = 0;
   while (pos < text.size()) {
     const std::size_t eol = text.find('\n', pos);
@@ -103,7 +113,6 @@ TableData parse_table(std::string_view text, const std::string& name) {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line_no == 1) {
       std::string_view vs = line.substr(magic.size());
-      int version = 0;
       const auto [p, ec] = std::from_chars(vs.data(), vs.data() + vs.size(), version);
       if (ec != std::errc() || p != vs.data() + vs.size() || version < 1)
         fail(name, 1, "bad format version '" + std::string(vs) + "'");
@@ -144,6 +153,13 @@ TableData parse_table(std::string_view text, const std::string& name) {
         if (!(t.log10_st_lo <= t.log10_st_hi))
           fail(name, line_no, "log10_st_extent lo > hi");
         have_extent = true;
+      }
+      if (key == "family") {
+        if (value == "dendritic") t.family = Family::dendritic;
+        else if (value == "globular") t.family = Family::globular;
+        else if (value == "any") t.family = Family::any;
+        else fail(name, line_no, "family must be dendritic, globular or any, got '" + value + "'");
+        have_family = true;
       }
       t.meta.emplace_back(std::move(key), std::move(value));
       continue;
@@ -225,6 +241,8 @@ TableData parse_table(std::string_view text, const std::string& name) {
       t.n_runs[t.index(i, j)] = r.n_runs;
     }
   }
+  if (version >= 2 && !have_family)
+    fail(name, line_no, "a v2 table needs the header key 'family: dendritic|globular|any'");
   if (ns == 1) {
     if (!have_extent)
       fail(name, line_no, "a table with one St node needs 'log10_st_extent: lo hi'");
@@ -253,7 +271,9 @@ std::string format_table(const TableData& t) {
   if (nc < 2 || ns < 1 || t.g.size() != nc * ns || t.g_std.size() != nc * ns ||
       t.n_runs.size() != nc * ns)
     throw FormatError("format_table: inconsistent table sizes");
-  std::string out = "# grainpack-table v" + std::to_string(kTableFormatVersion) + "\n";
+  // v2 when the table names its family, else v1: what a v1 reader can read stays v1.
+  const bool v2 = t.find_meta("family") != nullptr;
+  std::string out = std::string("# grainpack-table v") + (v2 ? "2" : "1") + "\n";
   for (const auto& [k, v] : t.meta) {
     if (k == "log10_st_extent") continue;
     out += "# " + k + ": " + v + "\n";

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The grainpack table format v1 (docs/table_format.md): strict reader and atomic writer.
+// The grainpack table format v1 and v2 (docs/table_format.md): strict reader and atomic writer.
 #ifndef GRAINPACK_SRC_TABLE_HPP
 #define GRAINPACK_SRC_TABLE_HPP
 
@@ -10,7 +10,12 @@
 
 namespace grainpack::detail {
 
-inline constexpr int kTableFormatVersion = 1;
+// v2 = v1 plus a required 'family' header key; v1 files still read (their family is "any").
+inline constexpr int kTableFormatVersion = 2;
+
+// The grain family a table is made for: our packings do not collapse on chi across families.
+enum class Family { any = 0, dendritic = 1, globular = 2 };
+const char* family_name(Family f);
 inline constexpr std::string_view kTableColumns = "chi,log10_st,g,g_std,n_runs";
 
 struct TableData {
@@ -24,6 +29,8 @@ struct TableData {
   double log10_st_lo = 0, log10_st_hi = 0;
   // Header keys in file order (without the format line and without 'rows').
   std::vector<std::pair<std::string, std::string>> meta;
+  // From the 'family' header key (any: none given, a v1 file or a correlation across families).
+  Family family = Family::any;
 
   std::size_t n_chi() const { return chi.size(); }
   std::size_t n_st() const { return log10_st.size(); }

@@ -24,6 +24,8 @@ typedef enum gp_status {
   GP_ERR_VERSION = -5,    /**< a table file has an unsupported format version */
   GP_ERR_ALLOC = -6,      /**< out of memory */
   GP_ERR_NO_SOLUTION = -7,/**< an inverse or a nonlinear solve has no solution for the input */
+  GP_ERR_UNAVAILABLE = -8,/**< this build has no built-in table of the family asked for */
+  GP_ERR_FAMILY = -9,     /**< a table file is of another family than the one asked for */
   GP_ERR_INTERNAL = -99   /**< a bug: please report it */
 } gp_status;
 
@@ -46,6 +48,15 @@ typedef enum gp_scheme {
   GP_SCHEME_INT_MAX_ = 2147483647
 } gp_scheme;
 
+/** The grain family a table is made for. Packings do not collapse on chi across families (at
+ *  chi ~ 0.75 globular and dendritic grains differ by ~0.1), so a DEM table holds one family. */
+typedef enum gp_family {
+  GP_FAMILY_ANY = 0,       /**< not family-specific: the default table, a correlation, a v1 file */
+  GP_FAMILY_DENDRITIC = 1, /**< dendritic envelopes (Sec. II A: cube and six pyramids), spheres at chi = 1 */
+  GP_FAMILY_GLOBULAR = 2,  /**< globular envelopes (six spheres), spheres at chi = 1 */
+  GP_FAMILY_INT_MIN_ = -2147483647 - 1, /* not families: see gp_range_policy */
+  GP_FAMILY_INT_MAX_ = 2147483647
+} gp_family;
 /** Opaque table handle. Immutable after open: one handle may serve any number of threads. */
 typedef struct gp_table gp_table;
 
@@ -133,12 +144,26 @@ GP_EXPORT gp_status gp_correlation_eq11(double chi, double* g, double* dg_dchi);
 GP_EXPORT gp_status gp_table_open_builtin(gp_scheme scheme, gp_range_policy policy,
                                           gp_table** out);
 
+/** Open the built-in table of a family: GP_FAMILY_ANY gives the default (as gp_table_open_builtin);
+ *  GP_FAMILY_DENDRITIC or GP_FAMILY_GLOBULAR that family's DEM table (tables/README.md).
+ *  \return GP_OK | GP_ERR_NULL_ARG | GP_ERR_DOMAIN (bad enum) | GP_ERR_UNAVAILABLE (this build
+ *          has no DEM table of that family) | GP_ERR_ALLOC */
+GP_EXPORT gp_status gp_table_open_builtin_family(gp_family family, gp_scheme scheme,
+                                                 gp_range_policy policy, gp_table** out);
 /** Open a table file (format: docs/table_format.md).
  *  \param[out] errmsg  if not NULL, receives a NUL-terminated message naming file, line and reason
  *  \return GP_OK | GP_ERR_NULL_ARG | GP_ERR_IO | GP_ERR_FORMAT | GP_ERR_VERSION | GP_ERR_ALLOC */
 GP_EXPORT gp_status gp_table_open_file(const char* path, gp_scheme scheme, gp_range_policy policy,
                                        gp_table** out, char* errmsg, size_t errmsg_len);
 
+/** Open a table file and check its family: a file whose 'family' header names another family
+ *  is refused with GP_ERR_FAMILY (the message says which). GP_FAMILY_ANY accepts any file.
+ *  \return as gp_table_open_file, and GP_ERR_FAMILY | GP_ERR_DOMAIN (bad enum) */
+GP_EXPORT gp_status gp_table_open_file_family(const char* path, gp_family family, gp_scheme scheme,
+                                              gp_range_policy policy, gp_table** out, char* errmsg,
+                                              size_t errmsg_len);
+/** The family a table was made for (GP_FAMILY_ANY for a v1 file or a correlation). */
+GP_EXPORT gp_status gp_table_family(const gp_table* table, gp_family* family);
 /** Release a handle; NULL is a no-op. Not to be called while other threads use the handle. */
 GP_EXPORT void gp_table_close(gp_table* table);
 

@@ -46,14 +46,36 @@ class Table {
     check(gp_table_open_builtin(scheme, policy, &t));
     return Table(t);
   }
-  /** A table file; throws Error with the reader's message (file, line, reason). */
+  /** The built-in DEM table of a family (GP_FAMILY_ANY: the default); throws Error with
+   *  GP_ERR_UNAVAILABLE when this build has none of that family. */
+  static Table builtin(gp_family family, gp_scheme scheme = GP_SCHEME_MONOTONE,
+                       gp_range_policy policy = GP_RANGE_ERROR) {
+    gp_table* t = nullptr;
+    check(gp_table_open_builtin_family(family, scheme, policy, &t));
+    return Table(t);
+  }
+  /** A table file; throws Error with the reader's message (file, line, reason), and with
+   *  GP_ERR_FAMILY when the file is of another family than the one asked for. */
   static Table from_file(const std::string& path, gp_scheme scheme = GP_SCHEME_MONOTONE,
-                         gp_range_policy policy = GP_RANGE_ERROR) {
+                         gp_range_policy policy = GP_RANGE_ERROR, gp_family family = GP_FAMILY_ANY) {
     gp_table* t = nullptr;
     char msg[512] = {0};
-    const gp_status s = gp_table_open_file(path.c_str(), scheme, policy, &t, msg, sizeof msg);
+    const gp_status s = gp_table_open_file_family(path.c_str(), family, scheme, policy, &t, msg, sizeof msg);
     if (s < 0) throw Error(s, msg);
     return Table(t);
+  }
+  /** The family the table was made for. */
+  gp_family family() const {
+    gp_family f = GP_FAMILY_ANY;
+    check(gp_table_family(get(), &f));
+    return f;
+  }
+  /** Replica standard deviation of g at (chi, St), interpolated bilinearly (0 where the table
+   *  is not replica data). */
+  double packing_fraction_std(double chi, double st) const {
+    double s = 0;
+    check(gp_packing_fraction_std(get(), chi, st, &s, nullptr));
+    return s;
   }
 
   /** g(chi, St) with both derivatives. */

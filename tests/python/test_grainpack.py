@@ -144,3 +144,24 @@ def test_example_script_plots(tmp_path):
     subprocess.run([sys.executable, os.path.join(ROOT, "python", "examples", "plot_g_vs_chi.py"), "--out", str(out)],
                    check=True, env=env)
     assert out.stat().st_size > 10000
+
+
+def test_family_is_read_and_checked(tmp_path):
+    path = tmp_path / "glob.csv"
+    write_table(path)
+    path.write_text(path.read_text().replace("# grainpack-table v1\n", "# grainpack-table v2\n# family: globular\n"))
+    t = grainpack.Table(str(path), family="globular")
+    assert t.family == "globular"
+    assert grainpack.Table(str(path)).family == "globular"
+    with pytest.raises(grainpack.Error) as e:
+        grainpack.Table(str(path), family="dendritic")
+    assert e.value.status == -9 and "family globular, not dendritic" in str(e.value)
+    with pytest.raises(ValueError):
+        grainpack.Table(str(path), family="hexapod")
+    assert grainpack.Table.builtin().family == "any"
+    # A family's built-in DEM table is there, or its absence is an error that says so.
+    for fam in ("dendritic", "globular"):
+        try:
+            assert grainpack.Table.builtin(family=fam).family == fam
+        except grainpack.Error as err:
+            assert err.status == -8

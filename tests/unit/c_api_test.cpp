@@ -275,6 +275,89 @@ TEST(BuiltinTableTest, OpensWithoutFilesAndSaysWhatItIs) {
   EXPECT_EQ(gp_table_open_builtin(GP_SCHEME_MONOTONE, GP_RANGE_ERROR, nullptr), GP_ERR_NULL_ARG);
 }
 
+// A v2 table names its family; a file asked for as the other family is refused, naming both.
+TEST(FamilyTest, FileFamilyIsReadCheckedAndNamed) {
+  const std::string rows = "# log10_st_extent: -3 1\n# rows: 2\nchi,log10_st,g,g_std,n_runs\n0.5,0,0.3,0.01,3\n1,0,0.6,0.01,3\n";
+  const std::string glob = temp_path("globular.csv"), v1 = temp_path("v1.csv"), nofam = temp_path("nofam.csv"),
+                    badfam = temp_path("badfam.csv");
+  grainpack::detail::write_file_atomic(glob, "# grainpack-table v2\n# family: globular\n" + rows);
+  grainpack::detail::write_file_atomic(v1, "# grainpack-table v1\n" + rows);
+  grainpack::detail::write_file_atomic(nofam, "# grainpack-table v2\n" + rows);
+  grainpack::detail::write_file_atomic(badfam, "# grainpack-table v2\n# family: hexapod\n" + rows);
+  gp_table* t = nullptr;
+  char msg[512];
+  gp_family f = GP_FAMILY_DENDRITIC;
+  ASSERT_EQ(gp_table_open_file_family(glob.c_str(), GP_FAMILY_GLOBULAR, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t, msg, sizeof msg), GP_OK) << msg;
+  ASSERT_EQ(gp_table_family(t, &f), GP_OK);
+  EXPECT_EQ(f, GP_FAMILY_GLOBULAR);
+  gp_table_close(t);
+  t = nullptr;
+  EXPECT_EQ(gp_table_open_file_family(glob.c_str(), GP_FAMILY_DENDRITIC, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t, msg, sizeof msg), GP_ERR_FAMILY);
+  EXPECT_EQ(t, nullptr);
+  EXPECT_NE(std::string(msg).find("family globular, not dendritic"), std::string::npos) << msg;
+  // Any family accepts it; a v1 file is of family "any" and opens as any, not as dendritic.
+  ASSERT_EQ(gp_table_open_file(glob.c_str(), GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t, msg, sizeof msg), GP_OK);
+  gp_table_close(t);
+  ASSERT_EQ(gp_table_open_file(v1.c_str(), GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t, msg, sizeof msg), GP_OK);
+  ASSERT_EQ(gp_table_family(t, &f), GP_OK);
+  EXPECT_EQ(f, GP_FAMILY_ANY);
+  gp_table_close(t);
+  EXPECT_EQ(gp_table_open_file_family(v1.c_str(), GP_FAMILY_DENDRITIC, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t, msg, sizeof msg), GP_ERR_FAMILY);
+  // v2 without a family, or with an unknown one: format errors that say so.
+  EXPECT_EQ(gp_table_open_file(nofam.c_str(), GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t, msg, sizeof msg), GP_ERR_FORMAT);
+  EXPECT_NE(std::string(msg).find("needs the header key 'family"), std::string::npos) << msg;
+  EXPECT_EQ(gp_table_open_file(badfam.c_str(), GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t, msg, sizeof msg), GP_ERR_FORMAT);
+  EXPECT_NE(std::string(msg).find("badfam.csv:2: family must be dendritic, globular or any, got 'hexapod'"), std::string::npos) << msg;
+  EXPECT_EQ(gp_table_open_file_family(glob.c_str(), static_cast<gp_family>(5), GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t, msg, sizeof msg),
+            GP_ERR_DOMAIN);
+  EXPECT_EQ(gp_table_family(nullptr, &f), GP_ERR_NULL_ARG);
+  // The C++ face: family() and the family check by from_file.
+  EXPECT_EQ(grainpack::Table::from_file(glob).family(), GP_FAMILY_GLOBULAR);
+  try {
+    grainpack::Table::from_file(glob, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, GP_FAMILY_DENDRITIC);
+    FAIL() << "no exception";
+  } catch (const grainpack::Error& e) {
+    EXPECT_EQ(e.status(), GP_ERR_FAMILY);
+  }
+  EXPECT_DOUBLE_EQ(grainpack::Table::from_file(glob).packing_fraction_std(0.75, 1.0), 0.01);
+}
+
+// The built-in family tables: present and fit to be the default (the tables issue's bar: at
+// least 5 chi and 8 St nodes, 3 replicas at every node, and spheres at chi = 1), or absent
+// from this build and said to be (GP_ERR_UNAVAILABLE), never something in between.
+TEST(FamilyTest, BuiltinFamilyTableIsCompleteOrUnavailable) {
+  for (gp_family fam : {GP_FAMILY_DENDRITIC, GP_FAMILY_GLOBULAR}) {
+    gp_table* t = nullptr;
+    const gp_status s = gp_table_open_builtin_family(fam, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t);
+    if (s == GP_ERR_UNAVAILABLE) {
+      EXPECT_EQ(t, nullptr);
+      continue;
+    }
+    ASSERT_EQ(s, GP_OK);
+    gp_family f = GP_FAMILY_ANY;
+    gp_table_family(t, &f);
+    EXPECT_EQ(f, fam);
+    size_t nc = 0, ns = 0;
+    gp_table_size(t, &nc, &ns);
+    EXPECT_GE(nc, 5u);
+    EXPECT_GE(ns, 8u);
+    double chi_max = 0, st_min = 0, st_max = 0;
+    gp_table_range(t, nullptr, &chi_max, &st_min, &st_max);
+    EXPECT_DOUBLE_EQ(chi_max, 1.0);
+    EXPECT_LE(st_min, 1.0001e-3);
+    EXPECT_GE(st_max, 0.9999e5);
+    double sd = 0;
+    int runs = 0;
+    ASSERT_EQ(gp_packing_fraction_std(t, 0.9, 1.0, &sd, &runs), GP_OK);
+    EXPECT_GE(runs, 3);
+    gp_table_close(t);
+  }
+  gp_table* t = nullptr;
+  ASSERT_EQ(gp_table_open_builtin_family(GP_FAMILY_ANY, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t), GP_OK);
+  gp_table_close(t);
+  EXPECT_EQ(gp_table_open_builtin_family(static_cast<gp_family>(-4), GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t), GP_ERR_DOMAIN);
+}
+
 TEST(VersionTest, LibraryMatchesHeader) {
   int M = -1, m = -1, p = -1;
   gp_version(&M, &m, &p);

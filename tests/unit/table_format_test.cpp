@@ -12,6 +12,7 @@
 
 namespace {
 
+using grainpack::detail::Family;
 using grainpack::detail::FormatError;
 using grainpack::detail::parse_table;
 using grainpack::detail::VersionError;
@@ -56,7 +57,10 @@ TEST(TableReaderTest, ReadsAGoodTable) {
 }
 
 TEST(TableReaderTest, RejectsNewerVersion) {
-  EXPECT_THROW(parse_table(replace(kGood, "v1", "v2"), "t.csv"), VersionError);
+  EXPECT_THROW(parse_table(replace(kGood, "v1", "v3"), "t.csv"), VersionError);
+  // v2 (v1 and a family key) reads; a v1 file still does, as family "any".
+  EXPECT_EQ(parse_table(replace(kGood, "v1\n", "v2\n# family: dendritic\n"), "t.csv").family, Family::dendritic);
+  EXPECT_EQ(parse_table(kGood, "t.csv").family, Family::any);
   expect_rejected(replace(kGood, "v1", "vx"), 1, "bad format version");
   expect_rejected("hello\n", 1, "not a grainpack table");
 }
@@ -135,6 +139,13 @@ TEST(TableWriterTest, RoundTripsExactly) {
   EXPECT_EQ(back.g_std, t.g_std);
   EXPECT_EQ(back.n_runs, t.n_runs);
   EXPECT_EQ(grainpack::detail::format_table(back), text);
+  // A table without a family is written as v1 (old readers read it); with one, as v2.
+  EXPECT_EQ(text.rfind("# grainpack-table v1\n", 0), 0u);
+  auto fam = t;
+  fam.meta.emplace_back("family", "globular");
+  const std::string v2 = grainpack::detail::format_table(fam);
+  EXPECT_EQ(v2.rfind("# grainpack-table v2\n", 0), 0u);
+  EXPECT_EQ(parse_table(v2, "v2").family, Family::globular);
 }
 
 TEST(TableWriterTest, AtomicWriteReplacesAndLeavesNoTemporary) {

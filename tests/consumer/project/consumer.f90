@@ -7,6 +7,8 @@ program consumer
   integer(c_int) :: s
   real(c_double) :: chi(2), st(2), g(2), dchi(2), dst(2), psi, c, eta
   character(len=256) :: msg
+  integer(c_int) :: fam, runs
+  real(c_double) :: sd
   s = gp_table_open_builtin(GP_SCHEME_MONOTONE, GP_RANGE_ERROR, t)
   if (s /= GP_OK) stop 1
   chi = [0.6_c_double, 0.95_c_double]
@@ -26,4 +28,19 @@ program consumer
   s = gp_table_open_file_f('/nonexistent.csv', GP_SCHEME_MONOTONE, GP_RANGE_ERROR, t, msg)
   if (s /= GP_ERR_IO) stop 3
   print *, 'fortran: ', trim(msg)
+  ! Family: the default is of family "any"; a family's DEM table is built in, or unavailable.
+  s = gp_table_open_builtin(GP_SCHEME_MONOTONE, GP_RANGE_ERROR, t)
+  s = gp_table_family(t, fam)
+  if (s /= GP_OK .or. fam /= GP_FAMILY_ANY) stop 4
+  s = gp_packing_fraction_std(t, 0.8_c_double, 0.01_c_double, sd, runs)
+  if (s /= GP_OK .or. runs /= 0) stop 5
+  call gp_table_close(t)
+  s = gp_table_open_builtin_family(GP_FAMILY_DENDRITIC, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, t)
+  if (s == GP_OK) then
+    call gp_table_close(t)
+  else if (s /= GP_ERR_UNAVAILABLE) then
+    stop 6
+  end if
+  s = gp_table_open_file_f('/nonexistent.csv', GP_SCHEME_MONOTONE, GP_RANGE_ERROR, t, msg, GP_FAMILY_GLOBULAR)
+  if (s /= GP_ERR_IO) stop 7
 end program consumer
