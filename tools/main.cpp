@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <unistd.h>
 #include <numbers>
 #include <string>
 
@@ -32,7 +33,7 @@ commands:
   table-ii   the paper's Table II recomputed from Table III and the Sec. IV B particle data
   approach   impact speed of a grain approaching a bed, Eq. (8) integrated with CVODE
   lookup     packing fraction g(chi, St) and its derivatives from a table
-  table      info | validate | correlation : inspect, check or write table files
+  table      info | validate | loo | correlation : inspect, check, leave-one-out test or write table files
   version    library version
 )";
 
@@ -192,16 +193,87 @@ int cmd_lookup(int argc, char** argv) {
   return 0;
 }
 
+// g at (chi, log10 St) from the table without chi row `drop_i` (or St column `drop_j`): written to
+// a temporary file and opened by the library, so the check runs the code that users run.
+double interpolate_without(const gd::TableData& t, std::size_t drop_i, std::size_t drop_j, double chi, double lst,
+                           gp_scheme scheme, const std::string& tmp) {
+  gd::TableData r = t;
+  r.chi.clear();
+  r.log10_st.clear();
+  r.g.clear();
+  r.g_std.clear();
+  r.n_runs.clear();
+  for (std::size_t i = 0; i < t.n_chi(); ++i)
+    if (i != drop_i) r.chi.push_back(t.chi[i]);
+  for (std::size_t j = 0; j < t.n_st(); ++j)
+    if (j != drop_j) r.log10_st.push_back(t.log10_st[j]);
+  for (std::size_t j = 0; j < t.n_st(); ++j)
+    for (std::size_t i = 0; i < t.n_chi(); ++i) {
+      if (i == drop_i || j == drop_j) continue;
+      r.g.push_back(t.g[t.index(i, j)]);
+      r.g_std.push_back(t.g_std[t.index(i, j)]);
+      r.n_runs.push_back(t.n_runs[t.index(i, j)]);
+    }
+  r.log10_st_lo = r.log10_st.size() == 1 ? t.log10_st_lo : r.log10_st.front();
+  r.log10_st_hi = r.log10_st.size() == 1 ? t.log10_st_hi : r.log10_st.back();
+  gd::write_table_file(tmp, r);
+  gp_table* h = nullptr;
+  char msg[512];
+  if (gp_table_open_file(tmp.c_str(), scheme, GP_RANGE_ERROR, &h, msg, sizeof msg) != GP_OK) throw std::runtime_error(msg);
+  double g = 0;
+  const double st = std::pow(10.0, lst);
+  const gp_status s = gp_packing_fraction(h, 1, &chi, &st, &g, nullptr, nullptr);
+  gp_table_close(h);
+  if (s != GP_OK) throw std::runtime_error("leave-one-out lookup failed: " + std::string(gp_status_string(s)));
+  return g;
+}
+
+// Leave-one-out at every interior node: the node's chi row (then its St column) is removed, the
+// rest interpolated at the node and compared with its DEM mean and replica scatter.
+int table_leave_one_out(const std::string& path, gp_scheme scheme) {
+  const gd::TableData t = gd::read_table_file(path);
+  const std::size_t nc = t.n_chi(), ns = t.n_st(), none = static_cast<std::size_t>(-1);
+  const std::string tmp = "/tmp/grainpack_loo_" + std::to_string(::getpid()) + ".csv";
+  std::printf("| chi | log10 St | g (DEM) | g_std | n_runs | without chi row: error | without St column: error |\n|---|---|---|---|---|---|---|\n");
+  int nodes = 0, over = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < nc; ++i)
+    for (std::size_t j = 0; j < ns; ++j) {
+      const bool in_chi = i > 0 && i + 1 < nc && nc > 2, in_st = j > 0 && j + 1 < ns && ns > 2;
+      if (!in_chi && !in_st) continue;
+      const std::size_t k = t.index(i, j);
+      std::string cells[2] = {"–", "–"};
+      for (int axis = 0; axis < 2; ++axis) {
+        if (!(axis == 0 ? in_chi : in_st)) continue;
+        const double e = interpolate_without(t, axis == 0 ? i : none, axis == 0 ? none : j, t.chi[i], t.log10_st[j], scheme, tmp) - t.g[k];
+        char b[32];
+        std::snprintf(b, sizeof b, "%+.4f%s", e, std::abs(e) > t.g_std[k] ? " (> sd)" : "");
+        cells[axis] = b;
+        ++nodes;
+        over += std::abs(e) > t.g_std[k];
+        worst = std::max(worst, std::abs(e));
+      }
+      std::printf("| %.4f | %g | %.4f | %.4f | %d | %s | %s |\n", t.chi[i], t.log10_st[j], t.g[k], t.g_std[k], t.n_runs[k],
+                  cells[0].c_str(), cells[1].c_str());
+    }
+  std::remove(tmp.c_str());
+  std::printf("\n%d leave-one-out interpolations, %d above the node's replica sd, largest |error| %.4f\n", nodes, over, worst);
+  return 0;
+}
+
 int cmd_table(int argc, char** argv) {
-  Args a(argc, argv, 2, {"o", "chi-min", "chi-max", "chi-step", "log10-st-lo", "log10-st-hi"});
+  Args a(argc, argv, 2, {"o", "chi-min", "chi-max", "chi-step", "log10-st-lo", "log10-st-hi", "scheme"});
   const auto& pos = a.positional();
   if (a.help() || pos.empty()) {
     std::cout << "usage: grainpack table info FILE\n"
                  "       grainpack table validate FILE...\n"
+                 "       grainpack table loo FILE [--scheme monotone|bilinear]\n"
                  "       grainpack table correlation --o FILE [--chi-min 0.5 --chi-max 1 --chi-step 0.01]\n"
                  "                                   [--log10-st-lo -3 --log10-st-hi 1]\n"
                  "'correlation' writes Eq. (11) as a table with one St node (no St dependence);\n"
-                 "its St extent is the low-St regime the DEM protocol mimics (default 1e-3..10).\n";
+                 "its St extent is the low-St regime the DEM protocol mimics (default 1e-3..10).\n"
+                 "'loo' interpolates each interior node from the table without its chi row, then\n"
+                 "without its St column, and compares with the node's value and replica sd.\n";
     return a.help() ? 0 : 2;
   }
   if (pos[0] == "info") {
@@ -257,7 +329,11 @@ int cmd_table(int argc, char** argv) {
     std::printf("wrote %s (%zu nodes)\n", out.c_str(), t.chi.size());
     return 0;
   }
-  throw UsageError("unknown table subcommand '" + pos[0] + "' (info, validate, correlation)");
+  if (pos[0] == "loo") {
+    if (pos.size() != 2) throw UsageError("table loo takes one FILE");
+    return table_leave_one_out(pos[1], a.str("scheme") == "bilinear" ? GP_SCHEME_BILINEAR : GP_SCHEME_MONOTONE);
+  }
+  throw UsageError("unknown table subcommand '" + pos[0] + "' (info, validate, correlation, loo)");
 }
 
 }  // namespace

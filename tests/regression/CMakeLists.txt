@@ -34,6 +34,11 @@ foreach(sub shape inverse stokes table-ii approach lookup table)
     PASS_REGULAR_EXPRESSION "usage: grainpack ${sub}")
 endforeach()
 set_tests_properties(regression.table_checksums regression.tables_validate PROPERTIES LABELS regression)
+# Leave-one-out finds the one node that sits 0.05 off a smooth surface, from both axes.
+add_test(NAME regression.table_loo_finds_an_outlier
+  COMMAND grainpack_cli table loo ${CMAKE_CURRENT_SOURCE_DIR}/loo_outlier.v2.csv)
+set_tests_properties(regression.table_loo_finds_an_outlier PROPERTIES LABELS regression
+  PASS_REGULAR_EXPRESSION "\\| 0\\.7500 \\| 1 \\| 0\\.4350 \\| 0\\.0050 \\| 3 \\| -0\\.0500 \\(> sd\\) \\| -0\\.0500 \\(> sd\\) \\|")
 if(GRAINPACK_BUILD_PRECOMPUTE)
   add_test(NAME regression.sweep_skips_a_failed_job
     COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:gp_sweep>" "-DSRC=${CMAKE_CURRENT_SOURCE_DIR}/sweep"
@@ -43,6 +48,16 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
     COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:gp_dem>" "-DSRC=${CMAKE_CURRENT_SOURCE_DIR}/sweep"
             "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/dem_trace" -P ${CMAKE_CURRENT_SOURCE_DIR}/dem_trace.cmake)
   set_tests_properties(regression.dem_trace_lines PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1)
+  # An St axis by named st_node lines: the jobs are named by shape, node and seed, replica by
+  # replica, and each job's case carries its node's keys.
+  add_test(NAME regression.sweep_st_nodes_list
+    COMMAND gp_sweep list ${CMAKE_CURRENT_SOURCE_DIR}/sweep/st_nodes.sweep)
+  set_tests_properties(regression.sweep_st_nodes_list PROPERTIES LABELS regression
+    PASS_REGULAR_EXPRESSION "ball_slow_s1 +to do\nball_air_s1 +to do\nball_slow_s2 +to do\nball_air_s2 +to do\n0 of 4 jobs done")
+  add_test(NAME regression.sweep_st_nodes_case
+    COMMAND gp_sweep case ${CMAKE_CURRENT_SOURCE_DIR}/sweep/st_nodes.sweep ball_air_s2)
+  set_tests_properties(regression.sweep_st_nodes_case PROPERTIES LABELS regression
+    PASS_REGULAR_EXPRESSION "omega_d = 0.5 3.5 0.5 3.5 0.5 2\n.*release = free_fall\n.*seed = 2\nstokes_number = 1e5")
 endif()
 # gp_dem and mushy1d (CLI11): --help on every subcommand, unknown options and bad values refused.
 # --help of each subcommand of a CLI11 program prints its usage.
@@ -54,8 +69,8 @@ function(subcommand_help_tests prog)
 endfunction()
 set(program_errors)
 if(GRAINPACK_BUILD_PRECOMPUTE)
-  subcommand_help_tests(gp_dem run shape lammps-data measure)
-  subcommand_help_tests(gp_sweep run table list)
+  subcommand_help_tests(gp_dem run shape groups lammps-data measure)
+  subcommand_help_tests(gp_sweep run table list case)
   list(APPEND program_errors
     "gp_dem|dem_unknown_option|run ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case --bogus|The following argument was not expected: --bogus"
     "gp_dem|dem_missing_case|run /nonexistent.case|File does not exist: /nonexistent.case"
