@@ -126,14 +126,23 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
   const auto& L = case_.domain_m;
   const bool near_wall = A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb || A.x.z() < Rb;
   if (near_wall) {
-    const auto& ca = world_clusters_[a];
+    // This step's cluster centres (the cached ones date from the last list build).
+    Vector3d ca_now[kMaxWallClusters];
+    const std::size_t n_cl = tmpl_.clusters.size();
+    std::vector<Vector3d> ca_heap;
+    Vector3d* ca = ca_now;
+    if (n_cl > kMaxWallClusters) {
+      ca_heap.resize(n_cl);
+      ca = ca_heap.data();
+    }
+    for (std::size_t kc = 0; kc < n_cl; ++kc) ca[kc] = A.x + rot_[a] * tmpl_.clusters[kc].centre;
     static const Vector3d normals[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
                                         Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
     // Each wall's touching spheres share one critical damping, as between grains (above).
     int n_wall[5] = {0, 0, 0, 0, 0};
     double share[5];
     for (int pass = 0; pass < 2; ++pass) {
-      for (std::size_t kc = 0; kc < ca.size(); ++kc) {
+      for (std::size_t kc = 0; kc < n_cl; ++kc) {
         const auto& cl = tmpl_.clusters[kc];
         const Vector3d& cc = ca[kc];
         if (cc.x() > cl.radius && cc.x() < L[0] - cl.radius && cc.y() > cl.radius && cc.y() < L[1] - cl.radius &&

@@ -2,6 +2,10 @@
 // Grain templates for the DEM.
 #include "grain.hpp"
 
+#include <map>
+#include <mutex>
+#include <tuple>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -313,6 +317,15 @@ GrownVolume dendrite_contact_volume(double theta_rad, int n_target, double inset
 }
 
 double matched_dendrite_inset(double theta_rad, int n_target, int n_per_axis) {
+  // A sweep runs many jobs of one shape in one process: each (theta, count, resolution) is solved
+  // once (~10 s), the answer being a function of them alone.
+  static std::mutex memo_mutex;
+  static std::map<std::tuple<double, int, int>, double> memo;
+  const auto key = std::make_tuple(theta_rad, n_target, n_per_axis);
+  {
+    std::lock_guard<std::mutex> lock(memo_mutex);
+    if (const auto it = memo.find(key); it != memo.end()) return it->second;
+  }
   // The contact shape's volume falls as the spheres sink in: bisection for the envelope's volume.
   // The layout jumps with the inset (count and radius), so the ratio does too: keep the inset
   // evaluated whose ratio came closest to 1.
@@ -325,6 +338,8 @@ double matched_dendrite_inset(double theta_rad, int n_target, int n_per_axis) {
     }
     (ratio > 1 ? lo : hi) = mid;
   }
+  std::lock_guard<std::mutex> lock(memo_mutex);
+  memo[key] = best;
   return best;
 }
 

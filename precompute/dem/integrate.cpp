@@ -53,6 +53,7 @@ void System::step() {
   }
   const double Rb = tmpl_.bounding_radius;
   int bad = -1;
+  grain_ke_.resize(bodies_.size());
 #pragma omp parallel for schedule(static) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
     Body& b = bodies_[g];
@@ -66,11 +67,12 @@ void System::step() {
       b.L = (b.L + torque_[g] * dt_) * decay;
     }
     const Vector3d w = omega(b);
-    const double angle = w.norm() * dt_;
+    const double angle = point_grain_ ? 0.0 : w.norm() * dt_;  // a sphere's orientation is never used
     if (angle > 0) {
       const Quaterniond dq(Eigen::AngleAxisd(angle, w / w.norm()));
       b.q = (dq * b.q).normalized();
     }
+    grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(w);
     if (!b.x.allFinite() || !b.v.allFinite() || !b.L.allFinite()) {
 #pragma omp critical
       bad = static_cast<int>(g);
@@ -83,6 +85,7 @@ void System::step() {
         b.asleep = 1;
         b.v.setZero();
         b.L.setZero();
+        grain_ke_[g] = 0;
         update_world(static_cast<std::size_t>(g));  // a sleeper's cached spheres are where it rests
       }
     }
@@ -99,6 +102,10 @@ void System::step() {
         ++stats_.wakeups;
       }
     }
+  // The kinetic energy after the step, summed in grain order (the stop test reads it; sleepers
+  // hold none).
+  step_ke_ = 0;
+  for (std::ptrdiff_t g = 0; g < n; ++g) step_ke_ += bodies_[g].asleep ? 0.0 : grain_ke_[g];
   ++stats_.steps;
   stats_.time += dt_;
 }

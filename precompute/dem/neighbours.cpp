@@ -136,7 +136,7 @@ void System::refresh_lists(bool all) {
   mean /= static_cast<double>(n);
   double worst = 0;
   for (std::ptrdiff_t g = 0; g < n; ++g) {
-    const double ang = bodies_[g].q.angularDistance(q_ref_[g]);
+    const double ang = point_grain_ ? 0.0 : bodies_[g].q.angularDistance(q_ref_[g]);
     worst = std::max(worst, (bodies_[g].x - x_ref_[g] - mean).norm() + ang * tmpl_.bounding_radius);
   }
   // A grain that woke needs a list; building it alone would not bound its neighbours' motion
@@ -146,7 +146,10 @@ void System::refresh_lists(bool all) {
   // Lists are built from every sphere of every grain: bring the inactive ones up to date.
 #pragma omp parallel for schedule(static) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g)
-    if (!bodies_[g].asleep) sphere_positions(static_cast<std::size_t>(g), world_[g]);
+    if (!bodies_[g].asleep) {
+      sphere_positions(static_cast<std::size_t>(g), world_[g]);
+      update_clusters(static_cast<std::size_t>(g));
+    }
   build_cells();
 #pragma omp parallel for schedule(dynamic, 8) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g) {

@@ -30,6 +30,13 @@ double dashpot_for_restitution(double e, double m_eff, double k) {
 System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tmpl)) {
   mass_ = case_.density_kg_m3 * tmpl_.volume;
   inertia_ = mass_ * tmpl_.inertia_per_mass;
+  // Spheres, globular and dendritic envelopes have cubic symmetry: one moment of inertia, so
+  // omega = L / I in any frame and the world inertia needs no rotation. A grain that is one
+  // sphere at its centre needs no orientation at all.
+  isotropic_ = inertia_.maxCoeff() - inertia_.minCoeff() <= 1e-9 * inertia_.maxCoeff();
+  if (isotropic_) inertia_.setConstant(inertia_.mean());
+  point_grain_ = tmpl_.spheres.size() == 1 && tmpl_.spheres[0].pos.squaredNorm() == 0 && tmpl_.clusters.size() == 1 &&
+                 tmpl_.clusters[0].centre.squaredNorm() == 0;
   liquid_ = make_liquid(case_, tmpl_.volume);
   m_trans_ = liquid_.translational_mass;  // = mass_ without a liquid
   // A contact at lever arm R sees the mass 1 / (1/m + R^2/I): a tip contact of a dendrite sees
@@ -64,6 +71,10 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
 }
 
 void System::sphere_positions(std::size_t g, std::vector<Vector3d>& out) const {
+  if (point_grain_) {
+    out.assign(1, bodies_[g].x);
+    return;
+  }
   const Matrix3d R = bodies_[g].q.toRotationMatrix();
   out.resize(tmpl_.spheres.size());
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = bodies_[g].x + R * tmpl_.spheres[k].pos;
@@ -71,30 +82,49 @@ void System::sphere_positions(std::size_t g, std::vector<Vector3d>& out) const {
 
 void System::update_world(std::size_t g) {
   const Matrix3d& R = update_pose(g);
+  update_clusters(g);
   auto& w = world_[g];
   w.resize(tmpl_.spheres.size());
+  if (point_grain_) {
+    w[0] = bodies_[g].x;
+    return;
+  }
   for (std::size_t k = 0; k < w.size(); ++k) w[k] = bodies_[g].x + R * tmpl_.spheres[k].pos;
 }
 
 void System::update_active(std::size_t g) {
-  if (world_[g].size() != tmpl_.spheres.size()) return update_world(g);
+  if (world_[g].size() != tmpl_.spheres.size() || point_grain_) return update_world(g);
   const Matrix3d& R = update_pose(g);
   auto& w = world_[g];
   for (const int k : active_[g]) w[k] = bodies_[g].x + R * tmpl_.spheres[k].pos;
 }
 
-const Matrix3d& System::update_pose(std::size_t g) {
-  const Matrix3d R = bodies_[g].q.toRotationMatrix();
-  rot_[g] = R;
-  inv_inertia_world_[g] = R * inertia_.cwiseInverse().asDiagonal() * R.transpose();
-  omega_[g] = R * (R.transpose() * bodies_[g].L).cwiseQuotient(inertia_);  // = omega(body), once per step
+// Cluster centres serve the list builds and a sleeper's neighbours only: refreshed at each list
+// build and when a grain's spheres are all placed, not every step.
+void System::update_clusters(std::size_t g) {
   auto& wc = world_clusters_[g];
   wc.resize(tmpl_.clusters.size());
-  for (std::size_t k = 0; k < wc.size(); ++k) wc[k] = bodies_[g].x + R * tmpl_.clusters[k].centre;
+  for (std::size_t k = 0; k < wc.size(); ++k) wc[k] = bodies_[g].x + rot_[g] * tmpl_.clusters[k].centre;
+}
+
+const Matrix3d& System::update_pose(std::size_t g) {
+  if (point_grain_) {  // rot_ stays the identity: nothing depends on a sphere's orientation
+    omega_[g] = bodies_[g].L / inertia_.x();
+    return rot_[g];
+  }
+  const Matrix3d R = bodies_[g].q.toRotationMatrix();
+  rot_[g] = R;
+  if (isotropic_) {  // inv_inertia_world_ is I^-1 1 for good (reset_derived)
+    omega_[g] = bodies_[g].L / inertia_.x();
+  } else {
+    inv_inertia_world_[g] = R * inertia_.cwiseInverse().asDiagonal() * R.transpose();
+    omega_[g] = R * (R.transpose() * bodies_[g].L).cwiseQuotient(inertia_);  // = omega(body), once per step
+  }
   return rot_[g];
 }
 
 Vector3d System::omega(const Body& b) const {
+  if (isotropic_) return b.L / inertia_.x();
   const Matrix3d R = b.q.toRotationMatrix();
   return R * (R.transpose() * b.L).cwiseQuotient(inertia_);
 }
@@ -114,7 +144,8 @@ double System::kinetic_energy() const {
 bool System::at_rest() const {
   if (case_.sleep) return n_awake() == 0;
   // Without sleeping: mean kinetic energy per grain below 1e-9 m g d.
-  return kinetic_energy() / bodies_.size() < 1e-9 * mass_ * case_.gravity_m_s2 * case_.d_env_m && stats_.steps > 100;
+  const double ke = step_ke_ >= 0 ? step_ke_ : kinetic_energy();  // the step's sum: no second pass per step
+  return ke / bodies_.size() < 1e-9 * mass_ * case_.gravity_m_s2 * case_.d_env_m && stats_.steps > 100;
 }
 
 std::vector<Vector3d> System::unbalanced_forces() {
@@ -135,7 +166,7 @@ void System::reset_derived() {
   const std::size_t n = bodies_.size();
   world_.assign(n, {});
   world_clusters_.assign(n, {});
-  inv_inertia_world_.assign(n, Matrix3d::Zero());
+  inv_inertia_world_.assign(n, isotropic_ ? Matrix3d(Matrix3d::Identity() / inertia_.x()) : Matrix3d::Zero());
   rot_.assign(n, Matrix3d::Identity());
   omega_.assign(n, Vector3d::Zero());
   active_.assign(n, {});

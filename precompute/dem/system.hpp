@@ -87,7 +87,8 @@ class System {
  private:
   void update_world(std::size_t g);   // every contact sphere of g
   void update_active(std::size_t g);  // only the spheres some neighbour list refers to
-  const Eigen::Matrix3d& update_pose(std::size_t g);  // rotation, inertia, omega, clusters
+  const Eigen::Matrix3d& update_pose(std::size_t g);  // rotation, inertia, omega
+  void update_clusters(std::size_t g);                // cluster centres from the pose
   void collect_active();
   void build_cells();
   void build_list(std::size_t a);
@@ -109,6 +110,10 @@ class System {
   GrainTemplate tmpl_;
   double mass_ = 0, m_trans_ = 0, dt_ = 0, kn_ = 0, kw_ = 0, damping_ratio_ = 1;
   Eigen::Vector3d inertia_;  // principal moments, kg m^2
+  bool isotropic_ = false;   // one moment of inertia (cubic symmetry): omega = L / I
+  bool point_grain_ = false; // one sphere at the centre: orientation never matters
+  std::vector<double> grain_ke_;  // per grain, after the last step (scratch)
+  double step_ke_ = -1;           // the last step's kinetic energy, J (< 0: no step yet)
   Liquid liquid_;            // buoyancy, added mass (off: dry weight, grain mass)
   DragModel drag_;
   SlabField slabs_;          // collective settling: voidage and liquid velocity by height
@@ -141,6 +146,7 @@ class System {
   double skin_ = 0;
   static constexpr std::int64_t kParallelSpheres = 2048;  // awake spheres that pay for threads
   static constexpr int kMaxPairContacts = 256;             // touching sphere pairs buffered per grain pair
+  static constexpr std::size_t kMaxWallClusters = 128;     // cluster centres on the stack in a wall test
   bool par_ = true;
   bool move_every_sphere_ = false;
   // Cell list of grain centres (cell = 2 bounding radii + skin).

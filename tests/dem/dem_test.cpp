@@ -557,14 +557,23 @@ TEST(CaseFileTest, HashIsOfTheResolvedCase) {
   EXPECT_NE(case_hash(parse_case(a + "seed = 2\n", "d")), h);
   EXPECT_NE(case_hash(parse_case(a + "output_prefix = x\n", "e")), h - 1);  // output keys: any value
   EXPECT_EQ(case_hash(parse_case(a + "output_prefix = x\nvtk = false\n", "e")), h);
-  // Every key of the file format is among the resolved inputs (omega_d is read into omega_m).
+  // Every key of the file format is among the resolved inputs, but those that only say how to
+  // compute one (omega_d is read into omega_m; fill_fraction into fill_height_m; the auto
+  // stiffness's ratio and impact stiffness into kn_n_m): the hash is of what they resolve to.
+  const std::set<std::string> resolved_through = {"omega_d", "fill_fraction", "kn_static_ratio", "kn_impact_n_m"};
   std::set<std::string> resolved;
   for (const auto& [k, v] : resolved_inputs(parse_case(a, "a"))) resolved.insert(k);
   for (const auto& k : case_file_keys())
-    if (k != "omega_d") {
+    if (!resolved_through.count(k)) {
       EXPECT_TRUE(resolved.count(k)) << k << " is not hashed";
     }
-  EXPECT_EQ(resolved.size() + 1, case_file_keys().size());
+  EXPECT_EQ(resolved.size() + resolved_through.size(), case_file_keys().size());
+  // Given by its rule or by its value, the same stiffness is the same case.
+  const std::string liquid = a + "fluid = glycerol\n";
+  const Case by_rule = parse_case(liquid + "kn_n_m = auto\nkn_impact_n_m = 4e5\n", "f");
+  char value[64];
+  std::snprintf(value, sizeof value, "kn_n_m = %.17g\n", by_rule.kn_n_m);
+  EXPECT_EQ(case_hash(parse_case(liquid + value, "g")), case_hash(by_rule));
 }
 
 TEST(BlowUpTest, HugeOverlapStopsWithADiagnostic) {
