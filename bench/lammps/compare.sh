@@ -17,4 +17,7 @@ for np in 1 2; do
   echo "== gp_dem clumps, $np thread(s), 10000 steps"
   rm -f c$np.result.json c$np.ckpt
   OMP_NUM_THREADS=$np /usr/bin/time -f "wall %e s" "$build/precompute/gp_dem" run "$here/clumps_match.case" --out c$np 2>&1 | tail -2
+  echo "== gp_dem clumps, calibrated liquid model, $np thread(s), 10000 steps"
+  rm -f k$np.result.json k$np.ckpt
+  OMP_NUM_THREADS=$np /usr/bin/time -f "wall %e s" "$build/precompute/gp_dem" run "$here/clumps_calibrated.case" --out k$np 2>&1 | tail -2
 done

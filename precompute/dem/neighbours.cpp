@@ -3,6 +3,7 @@
 #include "system.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "template_grid.hpp"
 
@@ -135,9 +136,14 @@ void System::refresh_lists(bool all) {
   }
   mean /= static_cast<double>(n);
   double worst = 0;
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
-    const double ang = point_grain_ ? 0.0 : bodies_[g].q.angularDistance(q_ref_[g]);
-    worst = std::max(worst, (bodies_[g].x - x_ref_[g] - mean).norm() + ang * tmpl_.bounding_radius);
+  if (point_grain_) {  // no rotation term: compare squared distances, one square root
+    for (std::ptrdiff_t g = 0; g < n; ++g) worst = std::max(worst, (bodies_[g].x - x_ref_[g] - mean).squaredNorm());
+    worst = std::sqrt(worst);
+  } else {
+    for (std::ptrdiff_t g = 0; g < n; ++g) {
+      const double ang = bodies_[g].q.angularDistance(q_ref_[g]);
+      worst = std::max(worst, (bodies_[g].x - x_ref_[g] - mean).norm() + ang * tmpl_.bounding_radius);
+    }
   }
   // A grain that woke needs a list; building it alone would not bound its neighbours' motion
   // since their lists were built, so every awake grain is rebuilt.
