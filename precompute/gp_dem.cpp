@@ -99,7 +99,8 @@ int cmd_measure(Case c, const std::string& file, const std::vector<double>& omeg
     grainpack::dem::System sys(c, t);
     sys.load(file);
     const auto centres = grainpack::dem::centres_of(sys);
-    const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed));
+    const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed),
+                                                  c.lateral == "periodic");
     std::printf("t_sim=%.4f s steps=%lld awake=%d/%zu KE=%.3g J g_omega=%.4f se=%.4f cells=%d\n", sys.stats().time,
                 (long long)sys.stats().steps, sys.n_awake(), centres.size(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells);
     return 0;

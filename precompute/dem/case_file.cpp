@@ -159,6 +159,9 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"n_grains", [&](const Ctx& c) { cs.n_grains = integer(c, 1); if (cs.n_grains > kMaxGrains) c.fail("must be <= " + std::to_string(kMaxGrains) + " (contact records key grains in 20 bits)"); }},
       {"domain_m", [&](const Ctx& c) { cs.domain_m = numbers<3>(c); for (double v : cs.domain_m) if (!(v > 0)) c.fail("sizes must be > 0"); }},
       {"seed", [&](const Ctx& c) { cs.seed = static_cast<std::uint64_t>(integer(c, 0)); }},
+      {"lateral", [&](const Ctx& c) {
+         if (c.value != "walls" && c.value != "periodic") c.fail("must be walls or periodic");
+         cs.lateral = c.value; }},
       {"fill_height_m", [&](const Ctx& c) { cs.fill_height_m = nonneg(c); }},
       {"fill_fraction", [&](const Ctx& c) { cs.fill_fraction = positive(c); if (cs.fill_fraction >= 0.38) c.fail("must be below 0.38 (random sequential addition jams)"); }},
       {"kn_n_m", [&](const Ctx& c) { cs.kn_auto = c.value == "auto"; if (!cs.kn_auto) cs.kn_n_m = positive(c); }},
@@ -388,7 +391,7 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
       {"shape", c.shape}, {"theta_deg", fmt(c.theta_deg)}, {"n_spheres", std::to_string(c.n_spheres)},
       {"sphere_inset", c.sphere_inset_volume ? "volume" : fmt(c.sphere_inset)}, {"xi", fmt(c.xi)}, {"aspect", fmt(c.aspect)},
       {"sphere_file", c.sphere_file}, {"d_env_m", fmt(c.d_env_m)}, {"density_kg_m3", fmt(c.density_kg_m3)},
-      {"n_grains", std::to_string(c.n_grains)}, {"domain_m", arr(c.domain_m)}, {"seed", std::to_string(c.seed)},
+      {"n_grains", std::to_string(c.n_grains)}, {"domain_m", arr(c.domain_m)}, {"lateral", c.lateral}, {"seed", std::to_string(c.seed)},
       {"fill_height_m", fmt(c.fill_height_m)}, {"kn_n_m", fmt(c.kn_n_m)}, {"wall_stiffness_ratio", fmt(c.wall_stiffness_ratio)},
       {"restitution", fmt(c.restitution)}, {"friction", fmt(c.friction)},
       {"tangential_stiffness_ratio", fmt(c.tangential_stiffness_ratio)}, {"dashpot_tension", b(c.dashpot_tension)},
@@ -409,10 +412,16 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
   return r;
 }
 
+// Keys added after result format v3: at their default they stay out of the hash, so that the
+// results made before they existed still match the cases they were made for.
+namespace {
+bool hash_neutral(const std::string& k, const std::string& v) { return k == "lateral" && v == "walls"; }
+}  // namespace
+
 std::uint64_t case_hash(const Case& c) {
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the sorted resolved key = value lines
   for (const auto& [k, v] : resolved_inputs(c))
-    if (!output_only(k)) h = fnv(h, k + "=" + v + "\n");
+    if (!output_only(k) && !hash_neutral(k, v)) h = fnv(h, k + "=" + v + "\n");
   return h;
 }
 

@@ -27,6 +27,9 @@ struct Case {
   int n_grains = 1000;
   std::array<double, 3> domain_m = {0.084, 0.084, 0.5};
   std::uint64_t seed = 1;
+  // Lateral boundaries: "walls" (semirigid x and y walls, the paper's box) or "periodic" (x and
+  // y periodic: a bulk bed with no side walls; the floor stays a wall).
+  std::string lateral = "walls";
   double fill_height_m = 0;        // RSA region top (0 = the whole domain height)
   double fill_fraction = 0;        // > 0: the fill region's height is set so its envelope fraction is this
   // Numerical inputs scaled to the case's own impact speed v (the groups' settling or free-fall

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "lubrication.hpp"
 
@@ -47,6 +48,8 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
     const Body& B = bodies_[b];
     const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
     const auto& pb = world_[b];
+    const Vector3d& sh = nl.shift[k];  // b's image nearest a (zero with walls)
+    const Vector3d xb = B.x + sh;
     // The sphere pairs of this grain pair that touch now. Two grains meeting on a face touch
     // through many pairs at once: the pair's dashpots share one critical damping (each gets
     // 1/sqrt(n) of its own), else the contact is n-fold overdamped and the explicit step
@@ -55,7 +58,7 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
     int n_touch = 0;
     auto overlaps = [&](int e) {
       const auto [i, j] = nl.ij[e];
-      const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] - pa[i]).squaredNorm();
+      const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] + sh - pa[i]).squaredNorm();
       return d2 < rr * rr && d2 != 0;
     };
     for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
@@ -68,17 +71,17 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
     auto contact = [&](int e) {
       const auto [i, j] = nl.ij[e];
       const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
-      const Vector3d d = pb[j] - pa[i];
+      const Vector3d d = pb[j] + sh - pa[i];
       const double dist = d.norm(), delta = ri + rj - dist;
       const Vector3d n = d / dist;
       const Vector3d arm_a = (pa[i] - A.x) + n * (ri - 0.5 * delta);
       const Vector3d cp = A.x + arm_a;
-      const Vector3d va = A.v + wa.cross(arm_a), vb = B.v + wb.cross(cp - B.x);
+      const Vector3d va = A.v + wa.cross(arm_a), vb = B.v + wb.cross(cp - xb);
       const double vn = (vb - va).dot(n);  // > 0: separating
       // Dashpot for the mass this contact actually moves (translation and rotation of both
       // grains): restitution holds at every contact, and the explicit step stays stable at tip
       // contacts that see a small fraction of the grain mass.
-      const Vector3d ca = arm_a.cross(n), cb = (cp - B.x).cross(n);
+      const Vector3d ca = arm_a.cross(n), cb = (cp - xb).cross(n);
       const Matrix3d& Ia = inv_inertia_world_[a];
       double inv_m = 1.0 / m_trans_ + ca.dot(Ia * ca);
       if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(inv_inertia_world_[b] * cb);
@@ -124,7 +127,9 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
   // Semirigid walls x = 0, Lx, y = 0, Ly and the floor z = 0, on the contact spheres; a stiff
   // penalty on the centre keeps it inside (the paper's walls let grains protrude, not escape).
   const auto& L = case_.domain_m;
-  const bool near_wall = A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb || A.x.z() < Rb;
+  // Periodic laterally: the floor is the only wall (its x, y gaps are infinite).
+  const double inf = std::numeric_limits<double>::infinity();
+  const bool near_wall = A.x.z() < Rb || (!periodic_ && (A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb));
   if (near_wall) {
     // This step's cluster centres (the cached ones date from the last list build).
     Vector3d ca_now[kMaxWallClusters];
@@ -145,13 +150,14 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
       for (std::size_t kc = 0; kc < n_cl; ++kc) {
         const auto& cl = tmpl_.clusters[kc];
         const Vector3d& cc = ca[kc];
-        if (cc.x() > cl.radius && cc.x() < L[0] - cl.radius && cc.y() > cl.radius && cc.y() < L[1] - cl.radius &&
-            cc.z() > cl.radius)
+        if (cc.z() > cl.radius && (periodic_ || (cc.x() > cl.radius && cc.x() < L[0] - cl.radius && cc.y() > cl.radius &&
+                                                  cc.y() < L[1] - cl.radius)))
           continue;
         for (int k = cl.begin; k < cl.end; ++k) {
           const double r = tmpl_.spheres[k].radius;
           const Vector3d p = A.x + rot_[a] * tmpl_.spheres[k].pos;  // wall spheres need not be active
-          const double gaps[5] = {p.x(), L[0] - p.x(), p.y(), L[1] - p.y(), p.z()};
+          const double gaps[5] = {periodic_ ? inf : p.x(), periodic_ ? inf : L[0] - p.x(), periodic_ ? inf : p.y(),
+                                  periodic_ ? inf : L[1] - p.y(), p.z()};
           for (int w = 0; w < 5; ++w) {
             const double delta = r - gaps[w];
             if (delta <= 0) continue;
@@ -199,7 +205,8 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
       }
     }
     const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * m_trans_);
-    const double cg[5] = {A.x.x(), L[0] - A.x.x(), A.x.y(), L[1] - A.x.y(), A.x.z()};
+    const double cg[5] = {periodic_ ? inf : A.x.x(), periodic_ ? inf : L[0] - A.x.x(), periodic_ ? inf : A.x.y(),
+                          periodic_ ? inf : L[1] - A.x.y(), A.x.z()};
     static const Vector3d cn[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
                                    Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
     for (int w = 0; w < 5; ++w)

@@ -14,24 +14,29 @@ namespace {
 
 // A container sized for ~5 particles per block (voro++'s advice), centres clamped into the box
 // (a semirigid wall may leave a centre a hair outside).
-std::unique_ptr<voro::container> fill(const std::vector<Eigen::Vector3d>& c, const std::array<double, 3>& L) {
+// Periodic: centres wrapped into [0, L) in x and y (the DEM never wraps its positions).
+std::unique_ptr<voro::container> fill(const std::vector<Eigen::Vector3d>& c, const std::array<double, 3>& L, bool periodic) {
   const double per = std::cbrt(L[0] * L[1] * L[2] / std::max<std::size_t>(1, c.size()) * 5.0);
   auto n = [&](double len) { return std::max(1, static_cast<int>(len / per)); };
-  auto con = std::make_unique<voro::container>(0, L[0], 0, L[1], 0, L[2], n(L[0]), n(L[1]), n(L[2]), false,
-                                               false, false, 8);
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const double eps = 1e-9 * std::max({L[0], L[1], L[2]});
-    con->put(static_cast<int>(i), std::clamp(c[i].x(), eps, L[0] - eps), std::clamp(c[i].y(), eps, L[1] - eps),
-             std::clamp(c[i].z(), eps, L[2] - eps));
-  }
+  auto con = std::make_unique<voro::container>(0, L[0], 0, L[1], 0, L[2], n(L[0]), n(L[1]), n(L[2]), periodic,
+                                               periodic, false, 8);
+  const double eps = 1e-9 * std::max({L[0], L[1], L[2]});
+  auto lateral = [&](double x, double len) {
+    if (!periodic) return std::clamp(x, eps, len - eps);
+    const double w = x - len * std::floor(x / len);
+    return w >= len ? 0.0 : w;
+  };
+  for (std::size_t i = 0; i < c.size(); ++i)
+    con->put(static_cast<int>(i), lateral(c[i].x(), L[0]), lateral(c[i].y(), L[1]), std::clamp(c[i].z(), eps, L[2] - eps));
   return con;
 }
 
 }  // namespace
 
 RegionPacking packing_in_box(const std::vector<Eigen::Vector3d>& centres, double v_env,
-                             const std::array<double, 3>& L, const std::array<double, 6>& box, unsigned seed) {
-  auto con = fill(centres, L);
+                             const std::array<double, 3>& L, const std::array<double, 6>& box, unsigned seed,
+                             bool periodic_xy) {
+  auto con = fill(centres, L, periodic_xy);
   voro::c_loop_subset loop(*con);
   loop.setup_box(box[0], box[1], box[2], box[3], box[4], box[5], true);
   voro::voronoicell cell;
@@ -63,8 +68,9 @@ RegionPacking packing_in_box(const std::vector<Eigen::Vector3d>& centres, double
 }
 
 std::vector<ProfilePoint> packing_profile(const std::vector<Eigen::Vector3d>& centres, double v_env,
-                                          const std::array<double, 3>& L, double margin, double dz, double z_top) {
-  auto con = fill(centres, L);
+                                          const std::array<double, 3>& L, double margin, double dz, double z_top,
+                                          bool periodic_xy) {
+  auto con = fill(centres, L, periodic_xy);
   voro::c_loop_subset loop(*con);
   loop.setup_box(margin, L[0] - margin, margin, L[1] - margin, 0, std::min(z_top, L[2]), true);
   voro::voronoicell cell;
@@ -86,8 +92,8 @@ std::vector<ProfilePoint> packing_profile(const std::vector<Eigen::Vector3d>& ce
   return out;
 }
 
-double total_cell_volume(const std::vector<Eigen::Vector3d>& centres, const std::array<double, 3>& L) {
-  auto con = fill(centres, L);
+double total_cell_volume(const std::vector<Eigen::Vector3d>& centres, const std::array<double, 3>& L, bool periodic_xy) {
+  auto con = fill(centres, L, periodic_xy);
   return con->sum_cell_volumes();
 }
 

@@ -42,14 +42,17 @@ void System::build_cells() {
   cx_ = std::max(1, int(L[0] / cell_));
   cy_ = std::max(1, int(L[1] / cell_));
   cz_ = std::max(1, int(L[2] / cell_));
+  if (periodic_) {
+    cx_ = static_cast<int>(std::lround(L[0] / cell_x_));
+    cy_ = static_cast<int>(std::lround(L[1] / cell_y_));
+  }
   const std::size_t nc = static_cast<std::size_t>(cx_) * cy_ * cz_;
   cell_start_.assign(nc + 1, 0);
   cell_items_.resize(bodies_.size());
   std::vector<int> idx(bodies_.size());
   for (std::size_t g = 0; g < bodies_.size(); ++g) {
     const Vector3d& p = bodies_[g].x;
-    const int ix = std::clamp(int(p.x() / cell_), 0, cx_ - 1), iy = std::clamp(int(p.y() / cell_), 0, cy_ - 1),
-              iz = std::clamp(int(p.z() / cell_), 0, cz_ - 1);
+    const int ix = cell_of(p.x(), cell_x_, cx_), iy = cell_of(p.y(), cell_y_, cy_), iz = std::clamp(int(p.z() / cell_), 0, cz_ - 1);
     idx[g] = (iz * cy_ + iy) * cx_ + ix;
     ++cell_start_[idx[g] + 1];
   }
@@ -69,39 +72,50 @@ void System::build_list(std::size_t a) {
   L.b.clear();
   L.start.assign(1, 0);
   L.ij.clear();
-  const int ix = std::clamp(int(A.x.x() / cell_), 0, cx_ - 1), iy = std::clamp(int(A.x.y() / cell_), 0, cy_ - 1),
-            iz = std::clamp(int(A.x.z() / cell_), 0, cz_ - 1);
+  L.shift.clear();
+  const int ix = cell_of(A.x.x(), cell_x_, cx_), iy = cell_of(A.x.y(), cell_y_, cy_), iz = std::clamp(int(A.x.z() / cell_), 0, cz_ - 1);
+  // Lateral neighbour cells: clipped at walls, wrapped when periodic (then 3 distinct ones).
+  auto lateral_range = [&](int i, int n, int& lo, int& hi) {
+    lo = periodic_ ? i - 1 : std::max(0, i - 1);
+    hi = periodic_ ? i + 1 : std::min(n - 1, i + 1);
+  };
+  int x0, x1, y0, y1;
+  lateral_range(ix, cx_, x0, x1);
+  lateral_range(iy, cy_, y0, y1);
   std::vector<int> nbrs;
   for (int z = std::max(0, iz - 1); z <= std::min(cz_ - 1, iz + 1); ++z)
-    for (int y = std::max(0, iy - 1); y <= std::min(cy_ - 1, iy + 1); ++y)
-      for (int x = std::max(0, ix - 1); x <= std::min(cx_ - 1, ix + 1); ++x) {
+    for (int yy = y0; yy <= y1; ++yy)
+      for (int xx = x0; xx <= x1; ++xx) {
+        const int x = (xx + cx_) % cx_, y = (yy + cy_) % cy_;
         const int c = (z * cy_ + y) * cx_ + x;
         for (int kb = cell_start_[c]; kb < cell_start_[c + 1]; ++kb) {
           const int b = cell_items_[kb];
           if (static_cast<std::size_t>(b) == a) continue;
-          if ((bodies_[b].x - A.x).squaredNorm() >= (2 * Rb + skin) * (2 * Rb + skin)) continue;
+          if ((bodies_[b].x + image_shift(A.x, bodies_[b].x) - A.x).squaredNorm() >= (2 * Rb + skin) * (2 * Rb + skin)) continue;
           nbrs.push_back(b);
         }
       }
   std::sort(nbrs.begin(), nbrs.end());
   const auto& ca_world = world_clusters_[a];
   for (int b : nbrs) {
+    const Vector3d sh = image_shift(A.x, bodies_[b].x);
     const auto& pb = world_[b];
     const auto& cb = world_clusters_[b];
     const std::size_t first = L.ij.size();
     for (std::size_t kc = 0; kc < cb.size(); ++kc) {
       const auto& cl = tmpl_.clusters[kc];
       const double reach = Rb + cl.radius + skin;
-      if ((cb[kc] - A.x).squaredNorm() > reach * reach) continue;
+      const Vector3d cbk = cb[kc] + sh;
+      if ((cbk - A.x).squaredNorm() > reach * reach) continue;
       bool near_a = false;  // is this cluster of B near any cluster of A?
       for (std::size_t ka = 0; ka < ca_world.size() && !near_a; ++ka) {
         const double rr = cl.radius + tmpl_.clusters[ka].radius + skin;
-        near_a = (ca_world[ka] - cb[kc]).squaredNorm() < rr * rr;
+        near_a = (ca_world[ka] - cbk).squaredNorm() < rr * rr;
       }
       if (!near_a) continue;
       for (int j = cl.begin; j < cl.end; ++j) {
         const double rj = tmpl_.spheres[j].radius;
-        const Vector3d rel = pb[j] - A.x;
+        const Vector3d rel = pb[j] + sh - A.x;
         if (rel.squaredNorm() > (Rb + rj + skin) * (Rb + rj + skin)) continue;
         const Vector3d pl = Rat * rel;
         // Reach r_i + r_j + skin <= 4 r_max (skin <= 2 r_max) exceeds the 2x2x2 query's
@@ -115,6 +129,7 @@ void System::build_list(std::size_t a) {
     if (L.ij.size() > first) {
       std::sort(L.ij.begin() + static_cast<std::ptrdiff_t>(first), L.ij.end());
       L.b.push_back(b);
+      L.shift.push_back(sh);
       L.start.push_back(static_cast<int>(L.ij.size()));
     }
   }

@@ -57,32 +57,42 @@ void System::initialise() {
                              " of the fill region (domain_m x fill_height_m): random sequential addition jams below 0.38; "
                              "raise fill_height_m or domain_m, or lower n_grains");
   // Placed grains in a coarse grid for the overlap test.
-  const int gx = std::max(1, int(L[0] / cell_)), gy = std::max(1, int(L[1] / cell_)), gz = std::max(1, int(top / cell_));
+  const int gx = periodic_ ? int(std::lround(L[0] / cell_x_)) : std::max(1, int(L[0] / cell_)),
+            gy = periodic_ ? int(std::lround(L[1] / cell_y_)) : std::max(1, int(L[1] / cell_)), gz = std::max(1, int(top / cell_));
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(gx) * gy * gz);
   auto gidx = [&](const Vector3d& p) {
-    const int ix = std::clamp(int(p.x() / cell_), 0, gx - 1), iy = std::clamp(int(p.y() / cell_), 0, gy - 1),
-              iz = std::clamp(int(p.z() / cell_), 0, gz - 1);
-    return std::array<int, 3>{ix, iy, iz};
+    return std::array<int, 3>{cell_of(p.x(), cell_x_, gx), cell_of(p.y(), cell_y_, gy), std::clamp(int(p.z() / cell_), 0, gz - 1)};
   };
+  // Lateral neighbour cells: clipped at walls, wrapped (three distinct ones) when periodic.
+  auto span = [&](int i, int n, int& lo, int& hi) {
+    lo = periodic_ ? i - 1 : std::max(0, i - 1);
+    hi = periodic_ ? i + 1 : std::min(n - 1, i + 1);
+  };
+  // Periodic: centres anywhere across the width (no wall to keep clear of).
+  const double margin_x = periodic_ ? 0.0 : Rb;
   std::vector<Vector3d> cand;
   for (std::size_t g = 0; g < n; ++g) {
     bool placed = false;
     for (int attempt = 0; attempt < 200000 && !placed; ++attempt) {
       Body b;
       b.q = shoemaker(rng);
-      b.x = Vector3d(uniform(rng, Rb, L[0] - Rb), uniform(rng, Rb, L[1] - Rb), uniform(rng, Rb, top - Rb));
+      b.x = Vector3d(uniform(rng, margin_x, L[0] - margin_x), uniform(rng, margin_x, L[1] - margin_x), uniform(rng, Rb, top - Rb));
       bodies_[g] = b;
       sphere_positions(g, cand);
       const auto c = gidx(b.x);
+      int x0, x1, y0, y1;
+      span(c[0], gx, x0, x1);
+      span(c[1], gy, y0, y1);
       bool clash = false;
       for (int z = std::max(0, c[2] - 1); z <= std::min(gz - 1, c[2] + 1) && !clash; ++z)
-        for (int y = std::max(0, c[1] - 1); y <= std::min(gy - 1, c[1] + 1) && !clash; ++y)
-          for (int x = std::max(0, c[0] - 1); x <= std::min(gx - 1, c[0] + 1) && !clash; ++x)
-            for (int o : grid[(static_cast<std::size_t>(z) * gy + y) * gx + x]) {
-              if ((bodies_[o].x - b.x).squaredNorm() >= 4 * Rb * Rb) continue;
+        for (int yy = y0; yy <= y1 && !clash; ++yy)
+          for (int xx = x0; xx <= x1 && !clash; ++xx)
+            for (int o : grid[(static_cast<std::size_t>(z) * gy + (yy + gy) % gy) * gx + (xx + gx) % gx]) {
+              const Vector3d xo = bodies_[o].x + image_shift(b.x, bodies_[o].x);
+              if ((xo - b.x).squaredNorm() >= 4 * Rb * Rb) continue;
               const Matrix3d Rt = bodies_[o].q.toRotationMatrix().transpose();
               for (std::size_t k = 0; k < cand.size() && !clash; ++k) {
-                const Vector3d pl = Rt * (cand[k] - bodies_[o].x);
+                const Vector3d pl = Rt * (cand[k] - xo);
                 const double rk = tmpl_.spheres[k].radius;
                 detail::for_near_spheres(tmpl_, pl, [&](int j) {
                   const double rr = rk + tmpl_.spheres[j].radius;

@@ -160,7 +160,8 @@ class Trace {
     const auto centres = centres_of(sys);
     double z_top = 0;
     for (const auto& x : centres) z_top = std::max(z_top, x.z());
-    const auto r = packing_in_box(centres, sys.grain().volume, c_.domain_m, c_.omega_m, static_cast<unsigned>(c_.seed));
+    const auto r = packing_in_box(centres, sys.grain().volume, c_.domain_m, c_.omega_m, static_cast<unsigned>(c_.seed),
+                                  c_.lateral == "periodic");
     std::ofstream o(path_, std::ios::app);
     char line[256];
     std::snprintf(line, sizeof line, "%.6f %lld %d %.6g %.6f %.6f %d %.6g\n", sys.stats().time, (long long)sys.stats().steps,
@@ -332,8 +333,11 @@ RunResult run_case(const Case& c, bool quiet) {
   const auto centres = centres_of(sys);
   double zmax = 0;
   for (const auto& x : centres) zmax = std::max(zmax, x.z());
-  r.omega = packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed));
-  if (c.profile) r.profile = packing_profile(centres, t.volume, c.domain_m, 3 * c.d_env_m, c.d_env_m, zmax + c.d_env_m);
+  const bool periodic = c.lateral == "periodic";
+  r.omega = packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed), periodic);
+  // The profile keeps 3 d from side walls; periodic, it spans the whole width.
+  if (c.profile)
+    r.profile = packing_profile(centres, t.volume, c.domain_m, periodic ? 0.0 : 3 * c.d_env_m, c.d_env_m, zmax + c.d_env_m, periodic);
   r.chi = t.chi;
   r.psi = t.psi;
   r.d_env = t.d_env;

@@ -138,6 +138,9 @@ class System {
   struct NeighbourList {
     std::vector<int> b, start;
     std::vector<std::pair<int, int>> ij;
+    // Per neighbour: the lattice vector that brings it to its image nearest grain a (lateral =
+    // periodic; zero with walls). Positions are never wrapped, so a list's images stay valid.
+    std::vector<Eigen::Vector3d> shift;
   };
   std::vector<NeighbourList> lists_;
   std::vector<Eigen::Vector3d> x_ref_;
@@ -149,8 +152,12 @@ class System {
   static constexpr std::size_t kMaxWallClusters = 128;     // cluster centres on the stack in a wall test
   bool par_ = true;
   bool move_every_sphere_ = false;
-  // Cell list of grain centres (cell = 2 bounding radii + skin).
-  double cell_ = 0;
+  // Cell list of grain centres (cell = 2 bounding radii + skin; periodic: the box width over a
+  // whole number of cells, at least 3, so that the 3 x 3 neighbour cells are distinct).
+  double cell_ = 0, cell_x_ = 0, cell_y_ = 0;
+  bool periodic_ = false;
+  int cell_of(double x, double size, int n) const;  // cell index along a lateral axis
+  Eigen::Vector3d image_shift(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
   int cx_ = 0, cy_ = 0, cz_ = 0;
   std::vector<int> cell_start_, cell_items_;
   Stats stats_;
