@@ -25,9 +25,15 @@ struct Table {
   gp_table* t = nullptr;
   explicit Table(const Config& c) {
     char msg[512] = {0};
+    const gp_family f = c.table_family == "dendritic" ? GP_FAMILY_DENDRITIC
+                        : c.table_family == "globular" ? GP_FAMILY_GLOBULAR
+                                                       : GP_FAMILY_ANY;
     const gp_status s = c.table_file.empty()
-                            ? gp_table_open_builtin(GP_SCHEME_MONOTONE, GP_RANGE_CLAMP, &t)
-                            : gp_table_open_file(c.table_file.c_str(), GP_SCHEME_MONOTONE, GP_RANGE_CLAMP, &t, msg, sizeof msg);
+                            ? gp_table_open_builtin_family(f, GP_SCHEME_MONOTONE, GP_RANGE_CLAMP, &t)
+                            : gp_table_open_file_family(c.table_file.c_str(), f, GP_SCHEME_MONOTONE, GP_RANGE_CLAMP, &t, msg, sizeof msg);
+    if (s == GP_ERR_UNAVAILABLE)
+      throw std::runtime_error("table_family = " + c.table_family + ": this libgrainpack has no built-in " + c.table_family +
+                               " table (tables/README.md); give table_file, or table_family = any for the default");
     if (s < 0) throw std::runtime_error(msg[0] ? msg : gp_status_string(s));
   }
   ~Table() { gp_table_close(t); }
@@ -76,7 +82,7 @@ void gnuplot(const std::string& script) {
 
 void plot_run(const Config& c, const Summary& s, const std::string& tag, const std::string& title) {
   std::ostringstream g;
-  g << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key outside\nset grid\n";
+  g << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key below\nset grid\n";
   g << "set output '" << c.output_dir << "/" << tag << "profiles.png'\nset xlabel 'envelope fraction g'\nset ylabel 'height z (m)'\n";
   // Early profiles hold fractions of 1e-4 and less: a log axis shows them beside the bed.
   g << "set title '" << title << ": envelope fraction profiles'\nset logscale x\nset format x '%g'\nset xrange [1e-6:1]\nplot ";
@@ -119,8 +125,26 @@ int cmd_ingot(Config c) {
   std::ofstream cmp(c.output_dir + "/comparison.csv");
   cmp << "packing,final_bed_height_m,time_to_pack_s,mass_error_rel,wall_s\n";
   std::printf("ingot sedimentation: H = %.3f m, %d cells, t_end = %.0f s, chi = %.3f\n", c.height_m, c.cells, c.t_end_s, c.chi_values.front());
+  // The table's packing fraction at the case's own St (the first grains' size and settling speed),
+  // to label its curve beside the constants from the literature.
+  std::string table_label = "table";
+  {
+    Column probe(c, t.t);
+    double v0 = 0, st = 0, gp = 0;
+    probe.settling(c.d_initial_m, v0, st);
+    const double chi0 = c.chi_values.front();
+    double st_min = 0, st_max = 0;
+    gp_table_range(t.t, nullptr, nullptr, &st_min, &st_max);
+    if (gp_packing_fraction(t.t, 1, &chi0, &st, &gp, nullptr, nullptr) >= 0) {
+      char b[160];
+      std::snprintf(b, sizeof b, "table at each cell St: g_p = %.3f at t = 0 (chi = %.3f, St = %.2g%s)", gp, chi0, st,
+                    st < st_min ? ", below the table: its lowest St" : st > st_max ? ", above the table: its highest St" : "");
+      table_label = b;
+      std::printf("%s\n", b);
+    }
+  }
   std::ostringstream g;
-  g << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key outside\nset grid\n";
+  g << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key below\nset grid\n";
   g << "set output '" << c.output_dir << "/comparison_bed.png'\nset xlabel 'time t (s)'\nset ylabel 'bed height (m)'\n";
   g << "set title 'Bed height for four packing-fraction choices'\nplot ";
   bool first = true;
@@ -134,7 +158,8 @@ int cmd_ingot(Config c) {
     if (c.plots) plot_run(cv, s, v.label + "_", "packing " + v.label);
     print_summary(v.label.c_str(), s);
     cmp << v.label << ',' << s.final_bed_height_m << ',' << s.time_to_pack_s << ',' << s.mass_error_rel << ',' << s.wall_s << '\n';
-    g << (first ? "" : ", ") << "'" << c.output_dir << "/" << v.label << "_bed.csv' skip 1 using 1:2 with lines lw 2 title '" << v.label << "'";
+    g << (first ? "" : ", ") << "'" << c.output_dir << "/" << v.label << "_bed.csv' skip 1 using 1:2 with lines lw 2 title '"
+      << (v.packing == "table" ? table_label : "literature constant " + v.label.substr(6)) << "'";
     first = false;
   }
   g << "\n";

@@ -96,6 +96,10 @@ Config parse_config(const std::string& text, const std::string& name) {
       if (val == "table") c.packing = "table";
       else { c.packing = "constant"; c.packing_constant = num(val); if (!(c.packing_constant > 0 && c.packing_constant < 1)) fail("constant packing fraction must be in (0, 1)"); }
     } else if (key == "table_file") c.table_file = val;
+    else if (key == "table_family") {
+      if (val != "any" && val != "dendritic" && val != "globular") fail("must be any, dendritic or globular");
+      c.table_family = val;
+    }
     else if (key == "chi_times_s") c.chi_times_s = list();
     else if (key == "chi_values") { c.chi_values = list(); for (double x : c.chi_values) if (!(x > 0 && x <= 1)) fail("chi must be in (0, 1]"); }
     else if (key == "g_initial") { c.g_initial = nonneg(); if (c.g_initial >= 1) fail("must be < 1"); }

@@ -33,6 +33,7 @@ struct Config {
   std::string packing;
   double packing_constant = 0;
   std::string table_file;  // empty: the library's built-in table
+  std::string table_family = "any";  // the grains' family: the built-in table of it, or a file of it
   std::vector<double> chi_times_s = {0}, chi_values;  // chi(t), piecewise linear
   // initial state
   double g_initial = 0, d_initial_m = 0;  // uniform suspension (verification); 0 = none

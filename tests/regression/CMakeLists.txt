@@ -81,7 +81,8 @@ if(GRAINPACK_BUILD_DEMO)
   list(APPEND program_errors
     "mushy1d|demo_cells_zero|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells 0|not in range 4 to 10000000"
     "mushy1d|demo_cells_text|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells abc|abc"
-    "mushy1d|demo_unknown_option|run ${PROJECT_SOURCE_DIR}/demo_solver/cases/ingot.case --cfl 2|were not expected: 2 --cfl")
+    "mushy1d|demo_unknown_option|run ${PROJECT_SOURCE_DIR}/demo_solver/cases/ingot.case --cfl 2|were not expected: 2 --cfl"
+    "mushy1d|demo_bad_family|run ${CMAKE_CURRENT_SOURCE_DIR}/ingot_bad_family.case|table_family = 'hexapod': must be any, dendritic or globular")
 endif()
 program_error_tests(${program_errors})
 if(GRAINPACK_BUILD_PRECOMPUTE)

@@ -14,7 +14,9 @@
 # From the environment: N_SPHERES (dendrite contact spheres, default 527) and SPHERE_INSET
 # (default 1, inscribed; volume: docs/validation.md §10), and the speed levers of
 # docs/benchmarks.md §7, STATIC_STIFFNESS (kn d / W', default 5000) and DT_FRACTION (time step
-# over the shortest contact time, default gp_dem's 0.05).
+# over the shortest contact time, default gp_dem's 0.05). LATERAL=periodic: the bulk scene of
+# docs/validation.md §11, a 6 d x 6 d box with lateral periodic boundaries and 0.36 of the grains
+# (the same bed height), Omega the whole width.
 set -eu
 static=${STATIC_STIFFNESS:-5000}
 shape=$1 fluid=$2 mu=$3 edry=$4 seed=$5
@@ -39,9 +41,15 @@ release_drop_m = 0.5" ;;
   *) echo "unknown fluid $fluid" >&2; exit 2 ;;
 esac
 [ "$shape" = dendrite45 ] && fill_phi=$(echo "$fill_phi" | awk '{print ($1 > 0.12 ? 0.12 : $1)}')
+width=10
+if [ "${LATERAL:-walls}" = periodic ]; then
+  width=6
+  n=$(awk -v n=$n 'BEGIN{printf "%d", n * 0.36 + 0.5}')
+  omega=$(echo "$omega" | awk '{print "0 6 0 6", $5, $6}')
+fi
 v=$vs; [ "$shape" = dendrite45 ] && v=$vd
-awk -v static=$static -v v=$v -v d=$d -v rho=$rho -v rf=$rf -v n=$n -v fill_phi=$fill_phi -v fluid=$fluid -v shape=$shape 'BEGIN {
-  pi = 3.141592653589793; V = pi / 6 * d^3; L = 10 * d
+awk -v static=$static -v v=$v -v d=$d -v rho=$rho -v rf=$rf -v n=$n -v fill_phi=$fill_phi -v fluid=$fluid -v shape=$shape -v width=$width 'BEGIN {
+  pi = 3.141592653589793; V = pi / 6 * d^3; L = width * d
   W = (rho - rf) * V * 9.81
   kn = static * W / d
   k_dyn = ((shape == "sphere") ? 3e4 : 4e5) * (v / 3.13)^2
@@ -49,6 +57,7 @@ awk -v static=$static -v v=$v -v d=$d -v rho=$rho -v rf=$rf -v n=$n -v fill_phi=
   fill = n * V / (fill_phi * L * L)
   printf "d_env_m = %s\ndensity_kg_m3 = %s\nn_grains = %d\ndomain_m = %.6g %.6g %.6g\nfill_height_m = %.6g\nkn_n_m = %.4g\n", d, rho, n, L, L, fill + 0.05, fill, kn
 }'
+[ "${LATERAL:-walls}" = periodic ] && echo "lateral = periodic"
 cat <<EOT
 $grain
 fluid = $fluid
