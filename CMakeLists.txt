@@ -60,6 +60,10 @@ if(GRAINPACK_BUILD_FORTRAN)
 endif()
 
 add_subdirectory(src)
+# The programs' one reader of key = value input files (DEM cases, sweeps, demo cases): internal,
+# header-only, not installed.
+add_library(grainpack_inputs INTERFACE)
+target_include_directories(grainpack_inputs INTERFACE ${PROJECT_SOURCE_DIR}/common)
 if(GRAINPACK_BUILD_FORTRAN)
   add_subdirectory(fortran)
 endif()

@@ -13,7 +13,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
 endif()
 add_library(mushy1d_lib STATIC mushy1d.cpp kynch.cpp)
 target_include_directories(mushy1d_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mushy1d_lib PUBLIC grainpack::grainpack SUNDIALS::arkode_shared
+target_link_libraries(mushy1d_lib PUBLIC grainpack::grainpack grainpack_inputs SUNDIALS::arkode_shared
                       SUNDIALS::nvecserial_shared)
 target_compile_options(mushy1d_lib PRIVATE -Wall -Wextra)
 add_executable(mushy1d main.cpp)

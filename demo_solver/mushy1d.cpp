@@ -3,6 +3,8 @@
 // SUNDIALS time integration (ARKODE SSP-RK3).
 #include "mushy1d.hpp"
 
+#include "keyvalue.hpp"
+
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -24,55 +26,22 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
-
 }  // namespace
 
 Config parse_config(const std::string& text, const std::string& name) {
   Config c;
-  std::istringstream in(text);
-  std::string raw;
-  int line = 0;
   std::map<std::string, int> seen;  // key -> line, for the checks made after the whole file
-  while (std::getline(in, raw)) {
-    ++line;
-    if (line == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // UTF-8 byte-order mark
-    const auto h = raw.find('#');
-    const std::string body = trim(h == std::string::npos ? raw : raw.substr(0, h));
-    if (body.empty()) continue;
-    const auto eq = body.find('=');
-    if (eq == std::string::npos) throw std::runtime_error(name + ":" + std::to_string(line) + ": expected 'key = value', got '" + body + "'");
-    const std::string key = trim(body.substr(0, eq)), val = trim(body.substr(eq + 1));
-    auto fail = [&](const std::string& why) -> void {
-      throw std::runtime_error(name + ":" + std::to_string(line) + ": " + key + " = '" + val + "': " + why);
-    };
-    if (!seen.emplace(key, line).second) fail("key given twice (first on line " + std::to_string(seen[key]) + ")");
-    auto num = [&](const std::string& s) {
-      double v = 0;
-      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) fail("'" + s + "' is not a finite number");
-      return v;
-    };
-    auto pos = [&]() { const double v = num(val); if (!(v > 0)) fail("must be > 0"); return v; };
-    auto nonneg = [&]() { const double v = num(val); if (!(v >= 0)) fail("must be >= 0"); return v; };
-    auto list = [&]() {
-      std::vector<double> out;
-      std::istringstream ls(val);
-      std::string tok;
-      while (ls >> tok) out.push_back(num(tok));
-      if (out.empty()) fail("needs at least one number");
-      return out;
-    };
-    auto boolean = [&]() {
-      if (val == "true") return true;
-      if (val == "false") return false;
-      fail("must be true or false");
-      return false;
-    };
+  // The project's one key = value reader (comments, byte-order mark, duplicates, value checks).
+  for (const grainpack::kv::Field& f : grainpack::kv::read_fields(text, name)) {
+    seen.emplace(f.key, f.line);
+    const std::string& key = f.key;
+    const std::string& val = f.value;
+    auto fail = [&](const std::string& why) { f.fail(why); };
+    auto num = [&](const std::string& v) { return f.number(v); };
+    auto pos = [&]() { return f.positive(); };
+    auto nonneg = [&]() { return f.nonneg(); };
+    auto list = [&]() { return f.list(); };
+    auto boolean = [&]() { return f.boolean(); };
     if (key == "height_m") c.height_m = pos();
     else if (key == "cells") { const double v = num(val); if (v != std::floor(v) || v < 4 || v > 1e7) fail("must be an integer from 4 to 10000000"); c.cells = int(v); }
     else if (key == "t_end_s") c.t_end_s = pos();

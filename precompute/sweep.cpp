@@ -22,6 +22,7 @@
 #include <charconv>
 
 #include "git_version.h"
+#include "keyvalue.hpp"
 #include "dem/case_file.hpp"
 #include "dem/liquid.hpp"
 #include "dem/run.hpp"
@@ -55,46 +56,29 @@ Sweep read_sweep(const std::string& path) {
   Sweep s;
   s.path = path;
   const fs::path dir = fs::path(path).parent_path();
-  std::istringstream in(slurp(path));
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    const auto h = line.find('#');
-    if (h != std::string::npos) line.erase(h);
-    const auto eq = line.find('=');
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    if (eq == std::string::npos) throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 'key = value'");
-    auto trim = [](std::string t) {
-      t.erase(0, t.find_first_not_of(" \t"));
-      t.erase(t.find_last_not_of(" \t\r") + 1);
-      return t;
-    };
-    const std::string k = trim(line.substr(0, eq)), v = trim(line.substr(eq + 1));
-    auto bad = [&](const std::string& why) { throw std::runtime_error(path + ":" + std::to_string(n) + ": " + k + " = '" + v + "': " + why); };
+  for (const kv::Field& f : kv::read_fields(slurp(path), path, {"vary", "st_node"})) {
+    const std::string& k = f.key;
+    const std::string& v = f.value;
     if (k == "base") s.base_text = slurp((dir / v).string());
     else if (k == "out_dir") s.out_dir = (dir / v).string();
     else if (k == "table") s.table_path = (dir / v).string();
-    else if (k == "replicas") {
-      int r = 0;
-      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), r);
-      if (v.empty() || ec != std::errc() || p != v.data() + v.size() || r < 1 || r > 10000) bad("must be an integer from 1 to 10000");
-      s.replicas = r;
-    }
+    else if (k == "replicas") s.replicas = static_cast<int>(f.integer(1, 10000));
     else if (k == "vary") s.shapes.push_back(v);
     else if (k == "st_node") s.st_nodes.push_back(v);
     else if (k == "family") {
-      if (v != "dendritic" && v != "globular") bad("must be dendritic or globular");
+      if (v != "dendritic" && v != "globular") f.fail("must be dendritic or globular");
       s.family = v;
-    }
-    else if (k == "drag_times_s") {
-      std::istringstream ds(v);
-      double d;
-      while (ds >> d) { if (!(d > 0)) bad("drag times must be > 0"); s.drag_times.push_back(d); }
+    } else if (k == "drag_times_s") {
+      for (double d : f.list()) {
+        if (!(d > 0)) f.fail("drag times must be > 0");
+        s.drag_times.push_back(d);
+      }
     } else if (k == "log10_st_extent") {
-      std::istringstream ds(v);
-      if (!(ds >> s.extent_lo >> s.extent_hi) || s.extent_lo > s.extent_hi) bad("need 'lo hi'");
-    } else bad("unknown key (base, out_dir, table, family, replicas, vary, st_node, drag_times_s, log10_st_extent)");
+      const auto e = f.numbers<2>();
+      if (e[0] > e[1]) f.fail("need 'lo hi' with lo <= hi");
+      s.extent_lo = e[0];
+      s.extent_hi = e[1];
+    } else f.fail("unknown key (base, out_dir, table, family, replicas, vary, st_node, drag_times_s, log10_st_extent)");
   }
   if (s.base_text.empty() || s.out_dir.empty() || s.shapes.empty()) throw std::runtime_error(path + ": needs base, out_dir and vary");
   if (!s.st_nodes.empty() && !s.drag_times.empty()) throw std::runtime_error(path + ": give the St axis by st_node or by drag_times_s, not both");

@@ -14,73 +14,22 @@
 #include <stdexcept>
 #include <algorithm>
 
+#include "keyvalue.hpp"
 #include "liquid.hpp"
 
 namespace grainpack::dem {
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
+using kv::trim;
+using Ctx = kv::Field;  // one case-file line: file, line, key, value and its checks
 
-struct Ctx {
-  std::string name;
-  int line;
-  std::string key, value;
-  [[noreturn]] void fail(const std::string& why) const {
-    throw std::runtime_error(name + ":" + std::to_string(line) + ": " + key + " = '" + value + "': " + why);
-  }
-};
-
-double number(const Ctx& c, const std::string& s) {
-  double v = 0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) c.fail("not a finite number");
-  return v;
-}
-
-double positive(const Ctx& c) {
-  const double v = number(c, c.value);
-  if (!(v > 0)) c.fail("must be > 0");
-  return v;
-}
-
-double nonneg(const Ctx& c) {
-  const double v = number(c, c.value);
-  if (!(v >= 0)) c.fail("must be >= 0");
-  return v;
-}
-
+double number(const Ctx& c, const std::string& s) { return c.number(s); }
+double positive(const Ctx& c) { return c.positive(); }
+double nonneg(const Ctx& c) { return c.nonneg(); }
 template <std::size_t N>
-std::array<double, N> numbers(const Ctx& c) {
-  std::istringstream in(c.value);
-  std::array<double, N> out{};
-  std::string tok;
-  for (std::size_t k = 0; k < N; ++k) {
-    if (!(in >> tok)) c.fail("expected " + std::to_string(N) + " numbers");
-    out[k] = number(c, tok);
-  }
-  if (in >> tok) c.fail("expected " + std::to_string(N) + " numbers, found more");
-  return out;
-}
-
-int integer(const Ctx& c, int lo) {
-  long v = 0;
-  const auto& s = c.value;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || p != s.data() + s.size()) c.fail("not an integer");
-  if (v < lo || v > 100000000) c.fail("must be an integer >= " + std::to_string(lo));
-  return static_cast<int>(v);
-}
-
-bool boolean(const Ctx& c) {
-  if (c.value == "true" || c.value == "1" || c.value == "yes") return true;
-  if (c.value == "false" || c.value == "0" || c.value == "no") return false;
-  c.fail("must be true or false");
-}
+std::array<double, N> numbers(const Ctx& c) { return c.numbers<N>(); }
+int integer(const Ctx& c, int lo) { return static_cast<int>(c.integer(lo, 100000000)); }
+bool boolean(const Ctx& c) { return c.boolean(); }
 
 }  // namespace
 
@@ -234,32 +183,19 @@ std::vector<std::string> case_file_keys() {
 Case parse_case(const std::string& text, const std::string& name) {
   Case cs;
   const std::map<std::string, Setter> keys = setters(cs);
-  std::istringstream in(text);
-  std::string raw;
   std::set<std::string> seen;
   std::map<std::string, int> key_line;  // for errors found after the whole file is read
-  int line = 0;
-  while (std::getline(in, raw)) {
-    ++line;
-    if (line == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // a UTF-8 byte-order mark is not a key
-    const auto hash = raw.find('#');
-    const std::string body = trim(hash == std::string::npos ? raw : raw.substr(0, hash));
-    if (body.empty()) continue;
-    const auto eq = body.find('=');
-    Ctx c{name, line, "", body};
-    if (eq == std::string::npos) {
-      c.key = "(line)";
-      c.fail("expected 'key = value'");
-    }
-    c.key = trim(body.substr(0, eq));
-    c.value = trim(body.substr(eq + 1));
+  int line = 0;                         // the last line read (errors about the whole file)
+  for (const Ctx& c : kv::read_fields(text, name)) {
+    line = c.line;
     const auto it = keys.find(c.key);
     if (it == keys.end()) c.fail("unknown key");
-    if (!seen.insert(c.key).second) c.fail("key given twice");
-    key_line[c.key] = line;
+    seen.insert(c.key);
+    key_line[c.key] = c.line;
     it->second(c);
     cs.echo.emplace_back(c.key, c.value);
   }
+  line = std::max(line, static_cast<int>(std::count(text.begin(), text.end(), '\n')));
   // Required: what the case is about has no sensible default.
   {
     std::vector<std::string> required = {"shape", "n_grains", "domain_m"};
@@ -384,7 +320,10 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
   auto b = [](bool v) { return std::string(v ? "true" : "false"); };
   auto arr = [](const auto& a) {
     std::string s;
-    for (double v : a) s += (s.empty() ? "" : " ") + fmt(v);
+    for (double v : a) {
+      if (!s.empty()) s += ' ';
+      s += fmt(v);
+    }
     return s;
   };
   std::vector<std::pair<std::string, std::string>> r = {

@@ -74,6 +74,7 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
   list(APPEND program_errors
     "gp_dem|dem_unknown_option|run ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case --bogus|The following argument was not expected: --bogus"
     "gp_dem|dem_missing_case|run /nonexistent.case|File does not exist: /nonexistent.case"
+    "gp_sweep|sweep_bad_replicas|list ${PROJECT_SOURCE_DIR}/tests/regression/sweep/bad_replicas.sweep|bad_replicas.sweep:4: replicas = 'abc': not an integer"
     "gp_dem|dem_omega_count|measure ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case ${PROJECT_SOURCE_DIR}/tests/regression/sweep/base.case --omega-d 1 2 3|omega-d")
 endif()
 if(GRAINPACK_BUILD_DEMO)
