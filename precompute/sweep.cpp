@@ -38,6 +38,8 @@ struct Sweep {
   std::string path, base_text, out_dir, table_path;
   int replicas = 1;
   std::string family;                  // dendritic | globular, written to the table header
+  std::string uncertainty;             // what the replica sd leaves out (systematic errors), for the header
+  std::string partial;                 // set: a partial table of the finished nodes (what is left out)
   std::vector<std::string> shapes;     // override lines "k=v k=v": the chi axis
   std::vector<double> drag_times;      // one St node per drag time (liquid-free model)
   std::vector<std::string> st_nodes;   // or one St node per override line (liquid model)
@@ -65,6 +67,7 @@ Sweep read_sweep(const std::string& path) {
     else if (k == "replicas") s.replicas = static_cast<int>(f.integer(1, 10000));
     else if (k == "vary") s.shapes.push_back(v);
     else if (k == "st_node") s.st_nodes.push_back(v);
+    else if (k == "uncertainty") s.uncertainty = v;
     else if (k == "family") {
       if (v != "dendritic" && v != "globular") f.fail("must be dendritic or globular");
       s.family = v;
@@ -78,7 +81,7 @@ Sweep read_sweep(const std::string& path) {
       if (e[0] > e[1]) f.fail("need 'lo hi' with lo <= hi");
       s.extent_lo = e[0];
       s.extent_hi = e[1];
-    } else f.fail("unknown key (base, out_dir, table, family, replicas, vary, st_node, drag_times_s, log10_st_extent)");
+    } else f.fail("unknown key (base, out_dir, table, family, uncertainty, replicas, vary, st_node, drag_times_s, log10_st_extent)");
   }
   if (s.base_text.empty() || s.out_dir.empty() || s.shapes.empty()) throw std::runtime_error(path + ": needs base, out_dir and vary");
   if (!s.st_nodes.empty() && !s.drag_times.empty()) throw std::runtime_error(path + ": give the St axis by st_node or by drag_times_s, not both");
@@ -212,7 +215,9 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
     }
     liquid = dem::has_liquid(c);
     chi[j.shape] = ch;
-    const double l = std::log10(st_of(c));
+    // log10 St to 1e-9: the groups' St comes back from a viscosity solve with rounding noise,
+    // and a node given as stokes_number = 10 should read 1, not 0.9999999999999991.
+    const double l = std::round(std::log10(st_of(c)) * 1e9) / 1e9;
     if (std::isfinite(lst_raw[j.st]) && std::abs(lst_raw[j.st] - l) > 1e-6)
       throw std::runtime_error("St node " + std::to_string(j.st) + " has St = " + std::to_string(std::pow(10, lst_raw[j.st])) +
                                " for one shape and " + std::to_string(std::pow(10, l)) + " for '" + s.shapes[j.shape] +
@@ -270,6 +275,8 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   t.meta = {{"quantity", "g: envelope packing fraction of the sedimented bed [-], Voronoi, Eq. (10) in Omega"}};
   if (!s.family.empty()) t.meta.push_back({"family", s.family});
+  if (!s.uncertainty.empty()) t.meta.push_back({"uncertainty", s.uncertainty});
+  if (!s.partial.empty()) t.meta.push_back({"partial", s.partial});
   if (liquid) {
     t.meta.push_back({"axes", "chi = d_env/l_env (linear); log10_st = log10 of Eq. (9)'s St on each run's own grain and fluid (single-grain settling speed, or the free-fall speed with release = free_fall)"});
     t.meta.push_back({"source", "DEM: gp_dem (libgrainpack precompute), frictional clumped spheres settling in a liquid (buoyancy, added mass, Appendix A drag relative to the slab-mean liquid, hindered settling, wet restitution), friction and dry restitution calibrated on the sphere experiments of Olmedilla et al., PRE 97, 012910 (2018) (docs/validation.md sections 9-10)"});
@@ -292,6 +299,48 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
   if (ns == 1) t.meta.push_back({"st_dependence", "one St node: the table is flat in St over log10_st_extent (the paper: weak St dependence at low St)"});
   detail::write_table_file(s.table_path, t);
   std::printf("wrote %s: %zu chi x %zu St nodes\n", s.table_path.c_str(), na, ns);
+}
+
+// A table of the nodes finished so far, for inspection (leave-one-out, pictures) while a sweep
+// runs: the shapes with a finished run, and the St nodes finished for every one of them. Not a
+// table to ship (its header says what it leaves out).
+void make_partial_table(const Sweep& s, const std::vector<Job>& jobs, const std::string& out, const std::string& command) {
+  const std::size_t ns = n_st(s), na = s.shapes.size();
+  std::vector<std::vector<int>> done(na, std::vector<int>(ns, 0));
+  for (const auto& j : jobs) {
+    double gv, se, ch, awake = 0;
+    std::string status;
+    if (!dem::read_result_g(case_of(s, j).output_prefix + ".result.json", gv, se, ch, status, &awake)) continue;
+    if (status == "equilibrium" || status == "omega_equilibrium" || (status == "time_limit" && awake <= kMaxAwakeAtTimeLimit))
+      done[j.shape][j.st] = 1;
+  }
+  std::vector<std::size_t> shapes, nodes;
+  for (std::size_t a = 0; a < na; ++a)
+    if (std::count(done[a].begin(), done[a].end(), 1) > 0) shapes.push_back(a);
+  for (std::size_t b = 0; b < ns; ++b)
+    if (!shapes.empty() && std::all_of(shapes.begin(), shapes.end(), [&](std::size_t a) { return done[a][b] == 1; })) nodes.push_back(b);
+  if (shapes.size() < 2 || nodes.empty())
+    throw std::runtime_error("no partial table: it needs two shapes finished at one St node or more");
+  Sweep sub = s;
+  sub.table_path = out;
+  sub.shapes.clear();
+  sub.st_nodes.clear();
+  sub.drag_times.clear();
+  for (std::size_t a : shapes) sub.shapes.push_back(s.shapes[a]);
+  for (std::size_t b : nodes) (s.st_nodes.empty() ? sub.drag_times.push_back(s.drag_times[b]) : sub.st_nodes.push_back(s.st_nodes[b]));
+  std::vector<Job> kept;
+  for (const auto& j : jobs) {
+    const auto ia = std::find(shapes.begin(), shapes.end(), static_cast<std::size_t>(j.shape));
+    const auto ib = std::find(nodes.begin(), nodes.end(), static_cast<std::size_t>(j.st));
+    if (ia == shapes.end() || ib == nodes.end()) continue;
+    Job k = j;
+    k.shape = static_cast<int>(ia - shapes.begin());
+    k.st = static_cast<int>(ib - nodes.begin());
+    kept.push_back(k);
+  }
+  sub.partial = "yes: " + std::to_string(shapes.size()) + " of " + std::to_string(na) + " shapes, " + std::to_string(nodes.size()) +
+                " of " + std::to_string(ns) + " St nodes, the runs finished when it was written; not a table to ship";
+  make_table(sub, kept, command);
 }
 
 }  // namespace
@@ -320,6 +369,9 @@ int main(int argc, char** argv) {
   app.get_subcommand("run")->add_option("--only", only, "run only the jobs whose name contains one of these (repeatable); "
                                                         "the table is written once every job is done");
   app.get_subcommand("list")->add_option("--only", only, "list only the jobs whose name contains one of these");
+  std::string partial_out;
+  app.get_subcommand("table")->add_option("--partial", partial_out,
+                                          "write a table of the nodes finished so far to this file instead (for inspection)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -383,6 +435,13 @@ int main(int argc, char** argv) {
 #ifdef GRAINPACK_HAVE_MPI
       MPI_Barrier(MPI_COMM_WORLD);
 #endif
+    }
+    if (cmd == "table" && !partial_out.empty()) {
+      if (rank == 0) make_partial_table(s, all_jobs, partial_out, "gp_sweep table " + sweep_path + " --partial " + partial_out);
+#ifdef GRAINPACK_HAVE_MPI
+      MPI_Finalize();
+#endif
+      return 0;
     }
     if (cmd == "table" && s.table_path.empty()) throw std::runtime_error(sweep_path + ": no table key: nothing to write");
     if ((cmd == "table" || (cmd == "run" && !s.table_path.empty())) && rank == 0) {

@@ -235,7 +235,7 @@ int table_leave_one_out(const std::string& path, gp_scheme scheme) {
   const std::size_t nc = t.n_chi(), ns = t.n_st(), none = static_cast<std::size_t>(-1);
   const std::string tmp = "/tmp/grainpack_loo_" + std::to_string(::getpid()) + ".csv";
   std::printf("| chi | log10 St | g (DEM) | g_std | n_runs | without chi row: error | without St column: error |\n|---|---|---|---|---|---|---|\n");
-  int nodes = 0, over = 0;
+  int nodes = 0, over = 0, no_sd = 0;
   double worst = 0;
   for (std::size_t i = 0; i < nc; ++i)
     for (std::size_t j = 0; j < ns; ++j) {
@@ -247,17 +247,21 @@ int table_leave_one_out(const std::string& path, gp_scheme scheme) {
         if (!(axis == 0 ? in_chi : in_st)) continue;
         const double e = interpolate_without(t, axis == 0 ? i : none, axis == 0 ? none : j, t.chi[i], t.log10_st[j], scheme, tmp) - t.g[k];
         char b[32];
-        std::snprintf(b, sizeof b, "%+.4f%s", e, std::abs(e) > t.g_std[k] ? " (> sd)" : "");
+        // One run (or a correlation): no replica sd to compare with.
+        const bool has_sd = t.n_runs[k] >= 2;
+        std::snprintf(b, sizeof b, "%+.4f%s", e, !has_sd ? " (no sd)" : std::abs(e) > t.g_std[k] ? " (> sd)" : "");
         cells[axis] = b;
         ++nodes;
-        over += std::abs(e) > t.g_std[k];
+        over += has_sd && std::abs(e) > t.g_std[k];
+        no_sd += !has_sd;
         worst = std::max(worst, std::abs(e));
       }
       std::printf("| %.4f | %g | %.4f | %.4f | %d | %s | %s |\n", t.chi[i], t.log10_st[j], t.g[k], t.g_std[k], t.n_runs[k],
                   cells[0].c_str(), cells[1].c_str());
     }
   std::remove(tmp.c_str());
-  std::printf("\n%d leave-one-out interpolations, %d above the node's replica sd, largest |error| %.4f\n", nodes, over, worst);
+  std::printf("\n%d leave-one-out interpolations, %d above the node's replica sd, %d at nodes of one run (no sd), largest |error| %.4f\n",
+              nodes, over, no_sd, worst);
   return 0;
 }
 
