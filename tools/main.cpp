@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // grainpack: command-line access to shape parameters, Stokes numbers, lookups and tables.
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -8,8 +9,9 @@
 #include <numbers>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "approach.hpp"
-#include "cli_args.hpp"
 #include "errors.hpp"
 #include "geometry.hpp"
 #include "grainpack/grainpack.h"
@@ -17,83 +19,84 @@
 #include "table.hpp"
 
 namespace gd = grainpack::detail;
-using grainpack::tools::Args;
-using grainpack::tools::UsageError;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const char* kMainHelp = R"(usage: grainpack <command> [options]   (grainpack <command> --help for each)
+// A command-line mistake: reported with a pointer to the command's --help, exit status 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
-commands:
-  shape      shape parameters psi, chi, eta of dendrite, globular and spheroid envelopes
-  inverse    apex angle or xi of the envelope with a given chi
-  stokes     settling speed (Appendix A) and Stokes number (Eq. 9) from physical data
-  table-ii   the paper's Table II recomputed from Table III and the Sec. IV B particle data
-  approach   impact speed of a grain approaching a bed, Eq. (8) integrated with CVODE
-  lookup     packing fraction g(chi, St) and its derivatives from a table
-  table      info | validate | loo | correlation : inspect, check, leave-one-out test or write table files
-  version    library version
-)";
+// Every option's value; a number left NaN was not given.
+struct Opts {
+  std::string family, table, scheme = "monotone", out, file;
+  std::vector<std::string> files;
+  double theta_deg = NAN, xi = NAN, aspect = NAN, chi = NAN, st = NAN, rho_s = NAN, rho_f = NAN, mu = NAN, d = NAN,
+         g = 9.81, v = NAN, free_fall_height = NAN, gap = 0.01, start = 10, rtol = 1e-9, chi_min = 0.5, chi_max = 1,
+         chi_step = 0.01, lst_lo = -3, lst_hi = 1;
+  bool clamp = false, sweep = false;
+};
+
+// A given number, or the error that names the missing option.
+double need(double v, const char* option) {
+  if (std::isnan(v)) throw UsageError(std::string("missing required option ") + option);
+  return v;
+}
+
+// Numbers must be finite: "nan" or "inf" given to an option is refused with the option's name.
+const CLI::Validator kFinite = CLI::Validator(
+    [](std::string& s) {
+      double v = 0;
+      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return "'" + s + "' is not a finite number";
+      return std::string();
+    },
+    "NUMBER");
 
 void print_shape(const char* family, double param, const gd::ShapeParams& s) {
   std::printf("family=%s param=%.10g psi=%.10f chi=%.10f eta=%.10f\n", family, param, s.psi,
               s.chi, s.eta);
 }
 
-int cmd_shape(int argc, char** argv) {
-  Args a(argc, argv, 2, {"theta-deg", "xi", "aspect"});
-  if (a.help() || a.positional().size() != 1) {
-    std::cout << "usage: grainpack shape dendrite --theta-deg DEG\n"
-                 "       grainpack shape globular --xi XI        (0 <= XI <= 1)\n"
-                 "       grainpack shape spheroid --aspect A     (prolate, A = a/b >= 1)\n"
-                 "       grainpack shape sphere\n";
-    return a.help() ? 0 : 2;
+int cmd_shape(const Opts& o) {
+  const std::string& fam = o.family;
+  if (fam == "dendrite") {
+    const double theta = need(o.theta_deg, "--theta-deg");
+    print_shape("dendrite", theta, gd::dendrite_shape(theta * kDeg));
+  } else if (fam == "globular") {
+    const double xi = need(o.xi, "--xi");
+    print_shape("globular", xi, gd::globular_shape(xi));
+  } else if (fam == "spheroid") {
+    const double aspect = need(o.aspect, "--aspect");
+    print_shape("spheroid", aspect, gd::spheroid_shape(aspect));
   }
-  const std::string fam = a.positional()[0];
-  if (fam == "dendrite") print_shape("dendrite", a.num("theta-deg"), gd::dendrite_shape(a.num("theta-deg") * kDeg));
-  else if (fam == "globular") print_shape("globular", a.num("xi"), gd::globular_shape(a.num("xi")));
-  else if (fam == "spheroid") print_shape("spheroid", a.num("aspect"), gd::spheroid_shape(a.num("aspect")));
   else if (fam == "sphere") print_shape("sphere", 0, gd::globular_shape(0));
   else throw UsageError("unknown shape family '" + fam + "' (dendrite, globular, spheroid, sphere)");
   return 0;
 }
 
-int cmd_inverse(int argc, char** argv) {
-  Args a(argc, argv, 2, {"chi"});
-  if (a.help() || a.positional().size() != 1) {
-    std::cout << "usage: grainpack inverse dendrite --chi CHI   (prints theta in degrees)\n"
-                 "       grainpack inverse globular --chi CHI   (prints xi)\n";
-    return a.help() ? 0 : 2;
-  }
-  const std::string fam = a.positional()[0];
-  const double chi = a.num("chi");
+int cmd_inverse(const Opts& o) {
+  const std::string& fam = o.family;
+  const double chi = need(o.chi, "--chi");
   if (fam == "dendrite") std::printf("theta_deg=%.10f\n", gd::dendrite_theta_from_chi(chi) / kDeg);
   else if (fam == "globular") std::printf("xi=%.10f\n", gd::globular_xi_from_chi(chi));
   else throw UsageError("unknown shape family '" + fam + "' (dendrite, globular)");
   return 0;
 }
 
-int cmd_stokes(int argc, char** argv) {
-  Args a(argc, argv, 2, {"rho-s", "rho-f", "mu", "d", "g", "v", "free-fall-height"});
-  if (a.help()) {
-    std::cout << "usage: grainpack stokes --rho-s KG_M3 --rho-f KG_M3 --mu PA_S --d M [--g M_S2]\n"
-                 "                        [--v M_S | --free-fall-height M]\n"
-                 "Without --v the speed is the terminal speed of Eq. (A1) (Oseen drag below\n"
-                 "Re = 5, Mikhailov-Freire above); --free-fall-height uses Eq. (A2).\n";
-    return 0;
-  }
-  const double rho_s = a.num("rho-s"), mu = a.num("mu"), d = a.num("d"), g = a.num("g", 9.81);
+int cmd_stokes(const Opts& o) {
+  const double rho_s = need(o.rho_s, "--rho-s"), mu = need(o.mu, "--mu"), d = need(o.d, "--d"), g = o.g;
   double v = 0, re = NAN;
   const char* how = "given";
-  if (a.has("v")) {
-    v = a.num("v");
-  } else if (a.has("free-fall-height")) {
-    v = gd::free_fall_velocity(g, a.num("free-fall-height"));
+  if (!std::isnan(o.v)) {
+    v = o.v;
+  } else if (!std::isnan(o.free_fall_height)) {
+    v = gd::free_fall_velocity(g, o.free_fall_height);
     how = "free fall, Eq. (A2)";
   } else {
-    const gd::Settling s = gd::settling_velocity(rho_s, a.num("rho-f"), mu, d, g);
+    const gd::Settling s = gd::settling_velocity(rho_s, need(o.rho_f, "--rho-f"), mu, d, g);
     v = s.v;
     re = s.re;
     how = s.re < gd::kReSwitch ? "terminal, Oseen drag" : "terminal, Mikhailov-Freire drag";
@@ -102,12 +105,7 @@ int cmd_stokes(int argc, char** argv) {
   return 0;
 }
 
-int cmd_table_ii(int argc, char** argv) {
-  Args a(argc, argv, 2, {});
-  if (a.help()) {
-    std::cout << "usage: grainpack table-ii\nRecomputes Table II of the paper and prints it beside the published values.\n";
-    return 0;
-  }
+int cmd_table_ii() {
   // Table III (fluids) and Sec. IV B (particles) of the paper.
   struct Fluid { const char* name; double rho, mu; double paper_sphere, paper_dendrite; };
   const Fluid fluids[] = {{"glycerol", 1262, 1.180, 1.2e-3, 5.0e-3},
@@ -130,16 +128,8 @@ int cmd_table_ii(int argc, char** argv) {
   return 0;
 }
 
-int cmd_approach(int argc, char** argv) {
-  Args a(argc, argv, 2, {"st", "gap", "start", "rtol"}, {"sweep"});
-  if (a.help()) {
-    std::cout << "usage: grainpack approach --st ST [--gap Z] [--start Z0] [--rtol R]\n"
-                 "       grainpack approach --sweep [--gap Z]\n"
-                 "Impact speed (units of v_sed) at dimensionless gap Z (default 0.01) of a grain\n"
-                 "released at Z0 (default 10) with its terminal speed; Eq. (8), CVODE BDF.\n";
-    return 0;
-  }
-  const double gap = a.num("gap", 0.01), start = a.num("start", 10.0), rtol = a.num("rtol", 1e-9);
+int cmd_approach(const Opts& o) {
+  const double gap = o.gap, start = o.start, rtol = o.rtol;
   std::printf("%12s %14s %14s %14s %8s\n", "St", "impact_speed", "low_St_limit", "high_St_limit", "steps");
   auto one = [&](double st) {
     const auto r = grainpack::tools::approach_impact(st, gap, start, rtol);
@@ -147,33 +137,24 @@ int cmd_approach(int argc, char** argv) {
                 grainpack::tools::approach_low_st_limit(gap),
                 grainpack::tools::approach_high_st_limit(st, gap, start), r.steps);
   };
-  if (a.has("sweep")) {
+  if (o.sweep) {
     for (double e = -4; e <= 4.001; e += 0.5) one(std::pow(10.0, e));
   } else {
-    one(a.num("st"));
+    one(need(o.st, "--st"));
   }
   return 0;
 }
 
-int cmd_lookup(int argc, char** argv) {
-  Args a(argc, argv, 2, {"chi", "st", "table", "scheme"}, {"clamp"});
-  if (a.help()) {
-    std::cout << "usage: grainpack lookup --chi CHI --st ST [--table FILE] [--scheme monotone|bilinear] [--clamp]\n"
-                 "Without --table the built-in table is used. Without --clamp a point outside the\n"
-                 "table is an error.\n";
-    return 0;
-  }
-  const std::string sch = a.str("scheme", "monotone");
-  if (sch != "monotone" && sch != "bilinear") throw UsageError("--scheme must be monotone or bilinear, got '" + sch + "'");
-  const gp_scheme scheme = sch == "monotone" ? GP_SCHEME_MONOTONE : GP_SCHEME_BILINEAR;
-  const gp_range_policy policy = a.has("clamp") ? GP_RANGE_CLAMP : GP_RANGE_ERROR;
+int cmd_lookup(const Opts& o) {
+  const gp_scheme scheme = o.scheme == "monotone" ? GP_SCHEME_MONOTONE : GP_SCHEME_BILINEAR;
+  const gp_range_policy policy = o.clamp ? GP_RANGE_CLAMP : GP_RANGE_ERROR;
   gp_table* t = nullptr;
   gp_status s;
   char msg[512] = {0};
-  if (a.has("table")) s = gp_table_open_file(a.str("table").c_str(), scheme, policy, &t, msg, sizeof msg);
+  if (!o.table.empty()) s = gp_table_open_file(o.table.c_str(), scheme, policy, &t, msg, sizeof msg);
   else s = gp_table_open_builtin(scheme, policy, &t);
   if (s < 0) throw std::runtime_error(msg[0] ? msg : gp_status_string(s));
-  const double chi = a.num("chi"), st = a.num("st");
+  const double chi = need(o.chi, "--chi"), st = need(o.st, "--st");
   double g, dchi, dst, gstd = 0;
   int runs = 0;
   s = gp_packing_fraction(t, 1, &chi, &st, &g, &dchi, &dst);
@@ -265,101 +246,134 @@ int table_leave_one_out(const std::string& path, gp_scheme scheme) {
   return 0;
 }
 
-int cmd_table(int argc, char** argv) {
-  Args a(argc, argv, 2, {"o", "chi-min", "chi-max", "chi-step", "log10-st-lo", "log10-st-hi", "scheme"});
-  const auto& pos = a.positional();
-  if (a.help() || pos.empty()) {
-    std::cout << "usage: grainpack table info FILE\n"
-                 "       grainpack table validate FILE...\n"
-                 "       grainpack table loo FILE [--scheme monotone|bilinear]\n"
-                 "       grainpack table correlation --o FILE [--chi-min 0.5 --chi-max 1 --chi-step 0.01]\n"
-                 "                                   [--log10-st-lo -3 --log10-st-hi 1]\n"
-                 "'correlation' writes Eq. (11) as a table with one St node (no St dependence);\n"
-                 "its St extent is the low-St regime the DEM protocol mimics (default 1e-3..10).\n"
-                 "'loo' interpolates each interior node from the table without its chi row, then\n"
-                 "without its St column, and compares with the node's value and replica sd.\n";
-    return a.help() ? 0 : 2;
-  }
-  if (pos[0] == "info") {
-    if (pos.size() != 2) throw UsageError("table info takes one FILE");
-    const gd::TableData t = gd::read_table_file(pos[1]);
-    std::cout << t.provenance();
-    std::printf("grid: %zu chi nodes [%g, %g] x %zu St nodes, log10 St in [%g, %g]\n", t.n_chi(),
-                t.chi.front(), t.chi.back(), t.n_st(), t.log10_st_lo, t.log10_st_hi);
-    return 0;
-  }
-  if (pos[0] == "validate") {
-    if (pos.size() < 2) throw UsageError("table validate takes at least one FILE");
-    int bad = 0;
-    for (std::size_t k = 1; k < pos.size(); ++k) {
-      try {
-        const gd::TableData t = gd::read_table_file(pos[k]);
-        std::printf("%s: ok (%zu x %zu nodes)\n", pos[k].c_str(), t.n_chi(), t.n_st());
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        ++bad;
-      }
+int cmd_table_info(const Opts& o) {
+  const gd::TableData t = gd::read_table_file(o.file);
+  std::cout << t.provenance();
+  std::printf("grid: %zu chi nodes [%g, %g] x %zu St nodes, log10 St in [%g, %g]\n", t.n_chi(),
+              t.chi.front(), t.chi.back(), t.n_st(), t.log10_st_lo, t.log10_st_hi);
+  return 0;
+}
+
+int cmd_table_validate(const Opts& o) {
+  int bad = 0;
+  for (const auto& f : o.files) {
+    try {
+      const gd::TableData t = gd::read_table_file(f);
+      std::printf("%s: ok (%zu x %zu nodes)\n", f.c_str(), t.n_chi(), t.n_st());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      ++bad;
     }
-    return bad ? 1 : 0;
   }
-  if (pos[0] == "correlation") {
-    const double lo = a.num("chi-min", 0.5), hi = a.num("chi-max", 1.0), step = a.num("chi-step", 0.01);
-    if (!(lo > 0.31 && hi <= 1.0 && lo < hi && step > 0)) throw UsageError("need 0.31 < chi-min < chi-max <= 1 and chi-step > 0");
-    const std::string out = a.str("o");
-    if (out.empty()) throw UsageError("missing required option --o FILE");
-    gd::TableData t;
-    const long n = std::lround((hi - lo) / step);
-    if (std::abs(lo + n * step - hi) > 1e-9) throw UsageError("chi-step must divide chi-max - chi-min");
-    for (long i = 0; i <= n; ++i) {
-      const double chi = std::round((lo + i * step) * 1e12) / 1e12;
-      double g = 0;
-      if (gp_correlation_eq11(chi, &g, nullptr) != GP_OK) throw UsageError("Eq. (11) undefined at chi = " + std::to_string(chi));
-      t.chi.push_back(chi);
-      t.g.push_back(std::round(g * 1e12) / 1e12);
-      t.g_std.push_back(0);
-      t.n_runs.push_back(0);
-    }
-    t.log10_st = {0.0};
-    t.log10_st_lo = a.num("log10-st-lo", -3);
-    t.log10_st_hi = a.num("log10-st-hi", 1);
-    t.meta = {{"quantity", "g: envelope packing fraction of the sedimented bed [-]"},
-              {"axes", "chi = d_env/l_env (linear); log10_st = log10 of the Stokes number"},
-              {"source", "CORRELATION, not DEM data: Eq. (11) of Olmedilla et al., Phys. Rev. E 97, 012910 (2018), doi:10.1103/PhysRevE.97.012910, the paper's fit of its low-St DEM packings of hexapods"},
-              {"st_dependence", "none: Eq. (11) has no St dependence; the single St node holds for the extent below, the low-St regime (St < ~10) that the paper's DEM protocol mimics"},
-              {"uncertainty", "g_std = 0 and n_runs = 0: no replica statistics; the paper reports a 1.5% relative replica scatter for theta = 45 deg dendrites"},
-              {"producer", std::string("grainpack table correlation, libgrainpack ") + GP_VERSION_STRING},
-              {"command", "grainpack table correlation --o tables/eq11_correlation.v1.csv --chi-min " + std::to_string(lo) + " --chi-max " + std::to_string(hi) + " --chi-step " + std::to_string(step)}};
-    gd::write_table_file(out, t);
-    std::printf("wrote %s (%zu nodes)\n", out.c_str(), t.chi.size());
-    return 0;
+  return bad ? 1 : 0;
+}
+
+int cmd_table_correlation(const Opts& o) {
+  const double lo = o.chi_min, hi = o.chi_max, step = o.chi_step;
+  if (!(lo > 0.31 && hi <= 1.0 && lo < hi && step > 0)) throw UsageError("need 0.31 < chi-min < chi-max <= 1 and chi-step > 0");
+  const std::string& out = o.out;
+  gd::TableData t;
+  const long n = std::lround((hi - lo) / step);
+  if (std::abs(lo + n * step - hi) > 1e-9) throw UsageError("chi-step must divide chi-max - chi-min");
+  for (long i = 0; i <= n; ++i) {
+    const double chi = std::round((lo + i * step) * 1e12) / 1e12;
+    double g = 0;
+    if (gp_correlation_eq11(chi, &g, nullptr) != GP_OK) throw UsageError("Eq. (11) undefined at chi = " + std::to_string(chi));
+    t.chi.push_back(chi);
+    t.g.push_back(std::round(g * 1e12) / 1e12);
+    t.g_std.push_back(0);
+    t.n_runs.push_back(0);
   }
-  if (pos[0] == "loo") {
-    if (pos.size() != 2) throw UsageError("table loo takes one FILE");
-    return table_leave_one_out(pos[1], a.str("scheme") == "bilinear" ? GP_SCHEME_BILINEAR : GP_SCHEME_MONOTONE);
-  }
-  throw UsageError("unknown table subcommand '" + pos[0] + "' (info, validate, correlation, loo)");
+  t.log10_st = {0.0};
+  t.log10_st_lo = o.lst_lo;
+  t.log10_st_hi = o.lst_hi;
+  t.meta = {{"quantity", "g: envelope packing fraction of the sedimented bed [-]"},
+            {"axes", "chi = d_env/l_env (linear); log10_st = log10 of the Stokes number"},
+            {"source", "CORRELATION, not DEM data: Eq. (11) of Olmedilla et al., Phys. Rev. E 97, 012910 (2018), doi:10.1103/PhysRevE.97.012910, the paper's fit of its low-St DEM packings of hexapods"},
+            {"st_dependence", "none: Eq. (11) has no St dependence; the single St node holds for the extent below, the low-St regime (St < ~10) that the paper's DEM protocol mimics"},
+            {"uncertainty", "g_std = 0 and n_runs = 0: no replica statistics; the paper reports a 1.5% relative replica scatter for theta = 45 deg dendrites"},
+            {"producer", std::string("grainpack table correlation, libgrainpack ") + GP_VERSION_STRING},
+            {"command", "grainpack table correlation --o tables/eq11_correlation.v1.csv --chi-min " + std::to_string(lo) + " --chi-max " + std::to_string(hi) + " --chi-step " + std::to_string(step)}};
+  gd::write_table_file(out, t);
+  std::printf("wrote %s (%zu nodes)\n", out.c_str(), t.chi.size());
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << kMainHelp;
-    return 2;
-  }
-  const std::string cmd = argv[1];
+  CLI::App app{"grainpack: shape parameters, Stokes numbers, packing-fraction lookups and tables (libgrainpack; "
+               "docs/table_format.md, docs/validation.md)"};
+  app.require_subcommand(1);
+  Opts o;
+  auto family = [&](CLI::App* c, const char* what) { c->add_option("family", o.family, what)->required(); };
+  auto* shape = app.add_subcommand("shape", "shape parameters psi, chi, eta of dendrite, globular and spheroid envelopes");
+  family(shape, "dendrite | globular | spheroid | sphere");
+  shape->add_option("--theta-deg", o.theta_deg, "dendrite: apex angle, degrees")->check(kFinite);
+  shape->add_option("--xi", o.xi, "globular: 0 <= XI <= 1")->check(kFinite);
+  shape->add_option("--aspect", o.aspect, "spheroid: prolate, A = a/b >= 1")->check(kFinite);
+  auto* inverse = app.add_subcommand("inverse", "apex angle (degrees) or xi of the envelope with a given chi");
+  family(inverse, "dendrite | globular");
+  inverse->add_option("--chi", o.chi, "shape parameter chi")->check(kFinite);
+  auto* stokes = app.add_subcommand("stokes", "settling speed (Appendix A: Oseen drag below Re = 5, Mikhailov-Freire above) and Stokes number (Eq. 9)");
+  stokes->add_option("--rho-s", o.rho_s, "grain density, kg/m3")->check(kFinite);
+  stokes->add_option("--rho-f", o.rho_f, "fluid density, kg/m3 (for the terminal speed)")->check(kFinite);
+  stokes->add_option("--mu", o.mu, "dynamic viscosity, Pa s")->check(kFinite);
+  stokes->add_option("--d", o.d, "equivalent diameter, m")->check(kFinite);
+  stokes->add_option("--g", o.g, "gravity, m/s2 [9.81]")->check(kFinite);
+  auto* given_v = stokes->add_option("--v", o.v, "a given speed instead of the terminal one, m/s")->check(kFinite);
+  stokes->add_option("--free-fall-height", o.free_fall_height, "the speed after a free fall of this height (Eq. A2), m")
+      ->check(kFinite)->excludes(given_v);
+  auto* table_ii = app.add_subcommand("table-ii", "the paper's Table II recomputed from Table III and the Sec. IV B particle data");
+  auto* approach = app.add_subcommand("approach", "impact speed (units of v_sed) of a grain released at Z0 with its terminal speed, at gap Z; Eq. (8), CVODE BDF");
+  approach->add_option("--st", o.st, "Stokes number")->check(kFinite);
+  approach->add_option("--gap", o.gap, "dimensionless gap Z [0.01]")->check(kFinite);
+  approach->add_option("--start", o.start, "release height Z0 [10]")->check(kFinite);
+  approach->add_option("--rtol", o.rtol, "CVODE relative tolerance [1e-9]")->check(kFinite);
+  approach->add_flag("--sweep", o.sweep, "St from 1e-4 to 1e4");
+  auto* lookup = app.add_subcommand("lookup", "packing fraction g(chi, St), its derivatives and replica sd from a table (the built-in one without --table)");
+  lookup->add_option("--chi", o.chi, "shape parameter chi")->check(kFinite);
+  lookup->add_option("--st", o.st, "Stokes number")->check(kFinite);
+  lookup->add_option("--table", o.table, "a table file");
+  auto schemes = CLI::IsMember({"monotone", "bilinear"});
+  lookup->add_option("--scheme", o.scheme, "monotone | bilinear [monotone]")->check(schemes);
+  lookup->add_flag("--clamp", o.clamp, "evaluate a point outside the table at its edge (without: an error)");
+  auto* table = app.add_subcommand("table", "inspect, check, leave-one-out test or write table files");
+  table->require_subcommand(1);
+  auto* info = table->add_subcommand("info", "the table's header and grid");
+  info->add_option("file", o.file, "table file")->required();
+  auto* validate = table->add_subcommand("validate", "read each file strictly; exit 1 if any is refused");
+  validate->add_option("files", o.files, "table files")->required();
+  auto* loo = table->add_subcommand("loo", "each interior node interpolated from the table without its chi row, then without its St column, against the node's value and replica sd");
+  loo->add_option("file", o.file, "table file")->required();
+  loo->add_option("--scheme", o.scheme, "monotone | bilinear [monotone]")->check(schemes);
+  auto* correlation = table->add_subcommand("correlation", "Eq. (11) as a table with one St node (no St dependence) over the low-St extent the DEM protocol mimics");
+  correlation->add_option("--o", o.out, "table file to write")->required();
+  correlation->add_option("--chi-min", o.chi_min, "[0.5]")->check(kFinite);
+  correlation->add_option("--chi-max", o.chi_max, "[1]")->check(kFinite);
+  correlation->add_option("--chi-step", o.chi_step, "[0.01]")->check(kFinite);
+  correlation->add_option("--log10-st-lo", o.lst_lo, "[-3]")->check(kFinite);
+  correlation->add_option("--log10-st-hi", o.lst_hi, "[1]")->check(kFinite);
+  auto* version = app.add_subcommand("version", "library version");
+  CLI11_PARSE(app, argc, argv);
+  const std::string cmd = app.get_subcommands().front()->get_name();
   try {
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") { std::cout << kMainHelp; return 0; }
-    if (cmd == "shape") return cmd_shape(argc, argv);
-    if (cmd == "inverse") return cmd_inverse(argc, argv);
-    if (cmd == "stokes") return cmd_stokes(argc, argv);
-    if (cmd == "table-ii") return cmd_table_ii(argc, argv);
-    if (cmd == "approach") return cmd_approach(argc, argv);
-    if (cmd == "lookup") return cmd_lookup(argc, argv);
-    if (cmd == "table") return cmd_table(argc, argv);
-    if (cmd == "version") { int M, m, p; gp_version(&M, &m, &p); std::printf("%d.%d.%d\n", M, m, p); return 0; }
-    std::cerr << "grainpack: unknown command '" << cmd << "'\n" << kMainHelp;
-    return 2;
+    if (*shape) return cmd_shape(o);
+    if (*inverse) return cmd_inverse(o);
+    if (*stokes) return cmd_stokes(o);
+    if (*table_ii) return cmd_table_ii();
+    if (*approach) return cmd_approach(o);
+    if (*lookup) return cmd_lookup(o);
+    if (*info) return cmd_table_info(o);
+    if (*validate) return cmd_table_validate(o);
+    if (*loo) return table_leave_one_out(o.file, o.scheme == "bilinear" ? GP_SCHEME_BILINEAR : GP_SCHEME_MONOTONE);
+    if (*correlation) return cmd_table_correlation(o);
+    if (*version) {
+      int M, m, p;
+      gp_version(&M, &m, &p);
+      std::printf("%d.%d.%d\n", M, m, p);
+    }
+    return 0;
   } catch (const UsageError& e) {
     std::cerr << "grainpack " << cmd << ": " << e.what() << " (see grainpack " << cmd << " --help)\n";
     return 2;

@@ -22,16 +22,20 @@ endfunction()
 program_error_tests(
   "grainpack_cli|lookup_nan|lookup --chi nan --st 0.1|not a finite number"
   "grainpack_cli|lookup_range|lookup --chi 0.2 --st 0.1|table covers chi"
-  "grainpack_cli|unknown_option|shape dendrite --theta 45|unknown option --theta"
+  "grainpack_cli|unknown_option|shape dendrite --theta 45|were not expected: 45 --theta"
+  "grainpack_cli|missing_option|shape dendrite|missing required option --theta-deg"
+  "grainpack_cli|table_subcommand|table convert x.csv|A subcommand is required"
   "grainpack_cli|bad_family|shape cube|unknown shape family"
   "grainpack_cli|missing_file|lookup --chi 0.7 --st 0.1 --table /nonexistent.csv|/nonexistent.csv: cannot open"
   "grainpack_cli|inverse_impossible|inverse globular --chi 0.5|no globular envelope has chi"
   "grainpack_cli|settle_upward|stokes --rho-s 900 --rho-f 1000 --mu 1e-3 --d 1e-3|must exceed fluid density")
-# --help works on every subcommand
-foreach(sub shape inverse stokes table-ii approach lookup table)
-  add_test(NAME regression.cli_help.${sub} COMMAND grainpack_cli ${sub} --help)
-  set_tests_properties(regression.cli_help.${sub} PROPERTIES LABELS regression
-    PASS_REGULAR_EXPRESSION "usage: grainpack ${sub}")
+# --help works on every subcommand (CLI11), the table's own subcommands too
+foreach(sub shape inverse stokes table-ii approach lookup table version "table info" "table validate" "table loo" "table correlation")
+  string(REPLACE " " "_" name "${sub}")
+  separate_arguments(args UNIX_COMMAND "${sub}")
+  add_test(NAME regression.cli_help.${name} COMMAND grainpack_cli ${args} --help)
+  set_tests_properties(regression.cli_help.${name} PROPERTIES LABELS regression
+    PASS_REGULAR_EXPRESSION "Usage: .*grainpack ${sub}")
 endforeach()
 set_tests_properties(regression.table_checksums regression.tables_validate PROPERTIES LABELS regression)
 # Leave-one-out finds the one node that sits 0.05 off a smooth surface, from both axes.
