@@ -7,10 +7,10 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in
 # The built-in table, regenerated whenever the table file changes.
 set(builtin_cpp ${PROJECT_BINARY_DIR}/src/builtin_table.cpp)
 add_custom_command(OUTPUT ${builtin_cpp}
-  COMMAND ${CMAKE_COMMAND} -DDEFAULT=${GRAINPACK_DEFAULT_TABLE} -DDENDRITIC=${GRAINPACK_DENDRITIC_TABLE}
-          -DGLOBULAR=${GRAINPACK_GLOBULAR_TABLE} -DOUTPUT=${builtin_cpp}
+  COMMAND ${CMAKE_COMMAND} -DDEFAULT=${embed_default} -DDENDRITIC=${embed_dendritic}
+          -DGLOBULAR=${embed_globular} -DOUTPUT=${builtin_cpp}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_table.cmake
-  DEPENDS ${GRAINPACK_DEFAULT_TABLE} ${GRAINPACK_DENDRITIC_TABLE} ${GRAINPACK_GLOBULAR_TABLE}
+  DEPENDS ${embed_default} ${embed_dendritic} ${embed_globular}
           ${PROJECT_SOURCE_DIR}/cmake/embed_table.cmake
   COMMENT "Embedding the built-in tables")
 
