@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Pictures of the (chi, St) table sweep from its result files, finished nodes only:
 
-usage: scripts/plot_table_sweep.py [RUNS_DIR] [IMG_DIR]
-  (defaults runs/tables and docs/img; writes g_vs_st.png and g_vs_chi_by_st.png)
+usage: scripts/plot_table_sweep.py [RUNS_DIR] [IMG_DIR] [SUFFIX]
+  (defaults runs/tables_bulk, docs/img and no suffix; writes g_vs_st$SUFFIX.png and
+  g_vs_chi_by_st$SUFFIX.png; the walled cross-check: runs/tables docs/img _walled)
 
 g_vs_st.png: g against St for each shape of the sweep, the mean over the finished seeds with
 their standard deviation (one seed: its bootstrap error over the Voronoi cells), beside the
@@ -27,8 +28,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-runs = sys.argv[1] if len(sys.argv) > 1 else "runs/tables"
+runs = sys.argv[1] if len(sys.argv) > 1 else "runs/tables_bulk"
 img = sys.argv[2] if len(sys.argv) > 2 else "docs/img"
+suffix = sys.argv[3] if len(sys.argv) > 3 else ""
 
 nodes = collections.defaultdict(list)  # (shape, st) -> [(g, se)]
 chi_of = {}
@@ -79,11 +81,11 @@ for shape, colour in (("sphere", "tab:red"), ("dendrite45", "tab:orange")):
 ax.set_xscale("log")
 ax.set_xlabel("St (Eq. 9)")
 ax.set_ylabel("g (Voronoi, in Omega)")
-ax.set_title("Packing fraction against Stokes number: table sweep (finished nodes)")
+ax.set_title(f"Packing fraction against Stokes number: table sweep, {runs} (finished nodes)")
 ax.grid(True, which="both", alpha=0.3)
 ax.legend(fontsize=6.5, loc="upper left", bbox_to_anchor=(1.01, 1))
 fig.tight_layout()
-fig.savefig(os.path.join(img, "g_vs_st.png"), dpi=130)
+fig.savefig(os.path.join(img, f"g_vs_st{suffix}.png"), dpi=130)
 
 # g against chi at each St node, both families.
 sts = sorted({lst for (_, lst) in nodes})
@@ -100,10 +102,10 @@ chi = [0.5 + 0.005 * i for i in range(101)]
 ax.plot(chi, [0.616 + 0.084 * (1 - c) - 1.340 * (1 - c) ** 2 for c in chi], "k:", label="Eq. (11), correlation")
 ax.set_xlabel("chi = d_env / l_env")
 ax.set_ylabel("g (Voronoi, in Omega)")
-ax.set_title("Packing fraction against shape at each St node (finished nodes)")
+ax.set_title(f"Packing fraction against shape at each St node: {runs} (finished nodes)")
 ax.grid(True, alpha=0.3)
 ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1))
 fig.tight_layout()
-fig.savefig(os.path.join(img, "g_vs_chi_by_st.png"), dpi=130)
-print(f"{len(nodes)} nodes from {sum(len(v) for v in nodes.values())} runs: {os.path.join(img, 'g_vs_st.png')}, "
-      f"{os.path.join(img, 'g_vs_chi_by_st.png')}")
+fig.savefig(os.path.join(img, f"g_vs_chi_by_st{suffix}.png"), dpi=130)
+print(f"{len(nodes)} nodes from {sum(len(v) for v in nodes.values())} runs: {os.path.join(img, f'g_vs_st{suffix}.png')}, "
+      f"{os.path.join(img, f'g_vs_chi_by_st{suffix}.png')}")
