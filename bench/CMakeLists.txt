@@ -2,6 +2,6 @@
 find_package(benchmark REQUIRED)
 find_package(GSL REQUIRED)
 add_executable(lookup_bench lookup_bench.cpp)
-target_link_libraries(lookup_bench PRIVATE grainpack grainpack_core benchmark::benchmark GSL::gsl)
+target_link_libraries(lookup_bench PRIVATE grainpack grainpack::internal benchmark::benchmark GSL::gsl)
 add_executable(interp_error interp_error.cpp)
-target_link_libraries(interp_error PRIVATE grainpack grainpack_core GSL::gsl)
+target_link_libraries(interp_error PRIVATE grainpack grainpack::internal GSL::gsl)

@@ -9,7 +9,7 @@ budget=${1:-20}
 out=build-fuzz
 mkdir -p "$out"
 cxx="clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined"
-inc="-Isrc -Iinclude -Ibuild/include -I$out/include -Iprecompute/dem -Idemo_solver $(pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)"
+inc="-Isrc -Iinclude -Ibuild/include -I$out/include -Icommon -Iprecompute/dem -Idemo_solver $(pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)"
 mkdir -p "$out/include/grainpack"
 # The generated headers a build tree would hold.
 [ -f "$out/include/grainpack/export.h" ] || printf '#define GP_EXPORT\n#define GP_NO_EXPORT\n' > "$out/include/grainpack/export.h"

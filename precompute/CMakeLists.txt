@@ -12,7 +12,7 @@ add_library(grainpack_dem STATIC dem/grain.cpp dem/case_file.cpp dem/system.cpp 
   dem/placement.cpp dem/neighbours.cpp dem/contact.cpp dem/integrate.cpp dem/checkpoint.cpp
   dem/liquid.cpp dem/drag.cpp dem/collective.cpp dem/lubrication.cpp)
 target_include_directories(grainpack_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/dem)
-target_link_libraries(grainpack_dem PUBLIC grainpack_core grainpack_inputs Eigen3::Eigen OpenMP::OpenMP_CXX VORO::voro++)
+target_link_libraries(grainpack_dem PUBLIC grainpack::internal grainpack_inputs Eigen3::Eigen OpenMP::OpenMP_CXX VORO::voro++)
 target_compile_options(grainpack_dem PRIVATE -Wall -Wextra)
 
 # The code version every result records: git describe at build time (not configure time).

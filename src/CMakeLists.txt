@@ -25,6 +25,10 @@ target_include_directories(grainpack_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(grainpack_core STATIC $<TARGET_OBJECTS:grainpack_objects>)
 target_include_directories(grainpack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+# The project's own programs (precompute/, tools/, bench/, tests/) reach the C++ internals
+# (geometry, hydro, table reader and writer, interpolation) through this one name; it is neither
+# installed nor exported, and a casting code links grainpack::grainpack (the C API) only.
+add_library(grainpack::internal ALIAS grainpack_core)
 
 add_library(grainpack c_api.cpp lookup.cpp ${builtin_cpp} $<TARGET_OBJECTS:grainpack_objects>)
 add_library(grainpack::grainpack ALIAS grainpack)

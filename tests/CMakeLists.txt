@@ -7,7 +7,7 @@ include(GoogleTest)
 function(grainpack_test name label threads)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE grainpack grainpack_core GTest::gtest_main Threads::Threads)
+  target_link_libraries(${name} PRIVATE grainpack grainpack::internal GTest::gtest_main Threads::Threads)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 300 PROCESSORS ${threads}
                        ENVIRONMENT OMP_NUM_THREADS=${threads} DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,6 @@ target_link_libraries(grainpack_approach PUBLIC SUNDIALS::cvode_shared SUNDIALS:
 
 add_executable(grainpack_cli main.cpp)
 set_target_properties(grainpack_cli PROPERTIES OUTPUT_NAME grainpack)
-target_link_libraries(grainpack_cli PRIVATE grainpack grainpack_core grainpack_approach)
+target_link_libraries(grainpack_cli PRIVATE grainpack grainpack::internal grainpack_approach)
 target_compile_options(grainpack_cli PRIVATE -Wall -Wextra)
 install(TARGETS grainpack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
