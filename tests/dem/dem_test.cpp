@@ -231,19 +231,8 @@ TEST(ConservationTest, MomentumWithoutWallsAndGravity) {
 }
 
 TEST(SetupTest, RandomSequentialAdditionLeavesNoOverlap) {
-  Case c;
-  c.shape = "dendrite";
-  c.n_spheres = 120;
-  c.n_grains = 50;
-  c.domain_m = {0.05, 0.05, 0.08};
-  System s(c, make_template(c));
-  s.initialise();
-  const auto F = s.unbalanced_forces();  // weight only, if nothing touches
-  for (const auto& f : F) {
-    EXPECT_NEAR(f.x(), 0, 1e-15);
-    EXPECT_NEAR(f.y(), 0, 1e-15);
-    EXPECT_NEAR(f.z(), -s.mass() * c.gravity_m_s2, 1e-15);
-  }
+  System s = test::placed_dendrites(Case{}, 50, 120, {0.05, 0.05, 0.08});
+  test::expect_weight_only(s);
 }
 
 TEST(SetupTest, OrientationsAreUniform) {

@@ -68,21 +68,12 @@ TEST(PeriodicTest, NarrowBoxIsRefusedWithTheWidthItNeeds) {
 
 TEST(PeriodicTest, SetupLeavesNoOverlapWithAnyImage) {
   Case c = periodic_box(60);
-  c.shape = "dendrite";
-  c.theta_deg = 60;
-  c.n_spheres = 60;
-  c.domain_m = {0.04, 0.04, 0.08};
-  System s(c, make_template(c));
-  s.initialise();
+  c.gravity_m_s2 = 9.81;
+  System s = test::placed_dendrites(c, 60, 60, {0.04, 0.04, 0.08}, 60);
   bool outside_margin = false;
   for (const auto& b : s.bodies()) outside_margin |= b.x.x() < s.grain().bounding_radius || b.x.x() > 0.04 - s.grain().bounding_radius;
   EXPECT_TRUE(outside_margin) << "periodic placement should use the whole width";
-  const auto F = s.unbalanced_forces();  // weight only, if nothing touches any image
-  for (const auto& f : F) {
-    EXPECT_NEAR(f.x(), 0, 1e-15);
-    EXPECT_NEAR(f.y(), 0, 1e-15);
-    EXPECT_NEAR(f.z(), -s.mass() * c.gravity_m_s2, 1e-15);
-  }
+  test::expect_weight_only(s);
 }
 
 TEST(PeriodicTest, CellsTileThePeriodicBoxWithCentresOutsideIt) {

@@ -3,10 +3,14 @@
 #ifndef GRAINPACK_TESTS_DEM_SCENES_HPP
 #define GRAINPACK_TESTS_DEM_SCENES_HPP
 
+#include <gtest/gtest.h>
+
+#include <array>
 #include <cmath>
 
 #include "case_file.hpp"
 #include "grain.hpp"
+#include "run.hpp"
 #include "system.hpp"
 
 namespace grainpack::dem::test {
@@ -52,6 +56,28 @@ struct SphereOnSleeper {
     b[1].L.setZero();
   }
 };
+
+// n dendrites of a few contact spheres, placed by random sequential addition in a box.
+inline System placed_dendrites(Case c, int n, int n_spheres, std::array<double, 3> domain, double theta_deg = 45) {
+  c.shape = "dendrite";
+  c.theta_deg = theta_deg;
+  c.n_spheres = n_spheres;
+  c.n_grains = n;
+  c.domain_m = domain;
+  System s(c, make_template(c));
+  s.initialise();
+  return s;
+}
+
+// Every grain feels its weight and nothing else: no two grains (or images) touch.
+inline void expect_weight_only(System& s) {
+  const auto F = s.unbalanced_forces();
+  for (const auto& f : F) {
+    EXPECT_NEAR(f.x(), 0, 1e-15);
+    EXPECT_NEAR(f.y(), 0, 1e-15);
+    EXPECT_NEAR(f.z(), -s.mass() * s.config().gravity_m_s2, 1e-15);
+  }
+}
 
 }  // namespace grainpack::dem::test
 
