@@ -3,10 +3,12 @@
 
 usage: scripts/experiments_csv.py [RUNS_DIR [DENDRITE_DIR]] > docs/validation/experiments.csv
 
-RUNS_DIR (default runs/experiments) holds <shape>_<fluid>_s<seed>.result.json, made by
-`gp_dem run` on the cases of precompute/cases/experiments/ (docs/validation.md section 9);
-the dendrite rows come from DENDRITE_DIR (default runs/experiments_vol: the volume-matched
-contact spheres chosen in section 10; runs/experiments holds the inscribed ones).
+The defaults are the scene and clump the tables use (docs/validation.md sections 10-11): RUNS_DIR
+runs/experiments_periodic (spheres) and DENDRITE_DIR runs/experiments_periodic_1002 (dendrites,
+1002 volume-matched contact spheres), made by `gp_dem run` on the cases of
+precompute/cases/experiments/make_case.sh with LATERAL=periodic. The walled scene of sections 9-10:
+`scripts/experiments_csv.py runs/experiments runs/experiments_vol > docs/validation/experiments_walled.csv`
+(runs/experiments runs/experiments: the inscribed spheres of section 9).
 One row per shape (sphere, dendrite45) and fluid (glycerol, glycerol_water, water, air):
 st is Eq. 9 on the case's own grain and fluid (Eq. A2 in air), g_dem the mean over the seeds,
 g_dem_sd their standard deviation (n_runs >= 2) or, for a single run, its bootstrap standard
@@ -21,8 +23,8 @@ import os
 import re
 import sys
 
-runs = sys.argv[1] if len(sys.argv) > 1 else "runs/experiments"
-dendrite_runs = sys.argv[2] if len(sys.argv) > 2 else "runs/experiments_vol"
+runs = sys.argv[1] if len(sys.argv) > 1 else "runs/experiments_periodic"
+dendrite_runs = sys.argv[2] if len(sys.argv) > 2 else "runs/experiments_periodic_1002"
 # Olmedilla et al., Phys. Rev. E 97, 012910 (2018), Sec. V B.
 experiment = {("sphere", "glycerol"): (0.575, 0.008), ("sphere", "air"): (0.628, 0.011),
               ("dendrite45", "glycerol"): (0.397, 0.012), ("dendrite45", "air"): (0.468, 0.018)}
