@@ -21,11 +21,10 @@ void System::collect_active() {
   active_flag_.assign(n * ns, 0);
   for (std::size_t a = 0; a < n; ++a) {
     if (!has_list_[a]) continue;
-    const NeighbourList& nl = lists_[a];
-    for (std::size_t k = 0; k < nl.b.size(); ++k)
-      for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
-        active_flag_[a * ns + nl.ij[e].first] = 1;
-        active_flag_[static_cast<std::size_t>(nl.b[k]) * ns + nl.ij[e].second] = 1;
+    for (const PairList& p : lists_[a].pairs)
+      for (const auto& [i, j] : p.ij) {
+        active_flag_[a * ns + i] = 1;
+        active_flag_[static_cast<std::size_t>(p.b) * ns + j] = 1;
       }
   }
   for (std::size_t a = 0; a < n; ++a) {
@@ -33,6 +32,13 @@ void System::collect_active() {
     for (std::size_t k = 0; k < ns; ++k)
       if (active_flag_[a * ns + k]) active_[a].push_back(static_cast<int>(k));
   }
+}
+
+std::vector<int> System::neighbours(std::size_t g) const {
+  std::vector<int> out;
+  for (const PairList& p : lists_[g].pairs)
+    if (!p.ij.empty()) out.push_back(p.b);
+  return out;
 }
 
 
@@ -61,19 +67,13 @@ void System::build_cells() {
   for (std::size_t g = 0; g < bodies_.size(); ++g) cell_items_[fill[idx[g]]++] = static_cast<int>(g);
 }
 
-// Candidate sphere pairs of grain a with every grain within reach: sphere pairs closer than
-// r_i + r_j + skin, sorted by (neighbour, i, j) so that forces are summed in an order that does not
-// depend on when the list was built (restarts stay bit-for-bit).
-void System::build_list(std::size_t a) {
-  const Body& A = bodies_[a];
-  const double Rb = tmpl_.bounding_radius, skin = skin_;
-  const Matrix3d Rat = A.q.toRotationMatrix().transpose();
-  NeighbourList& L = lists_[a];
-  L.b.clear();
-  L.start.assign(1, 0);
-  L.ij.clear();
-  L.shift.clear();
-  const int ix = cell_of(A.x.x(), cell_x_, cx_), iy = cell_of(A.x.y(), cell_y_, cy_), iz = std::clamp(int(A.x.z() / cell_), 0, cz_ - 1);
+// The candidate neighbours of grain a, sorted, from the cell list of the last grain-level build:
+// grains whose centres were then within 2 bounding radii + skin (their sphere pairs unbuilt).
+void System::find_candidates(std::size_t a, std::vector<PairList>& out) const {
+  const double Rb = tmpl_.bounding_radius, reach = 2 * Rb + skin_;
+  const Vector3d& xa = x_ref_[a];
+  out.clear();
+  const int ix = cell_of(xa.x(), cell_x_, cx_), iy = cell_of(xa.y(), cell_y_, cy_), iz = std::clamp(int(xa.z() / cell_), 0, cz_ - 1);
   // Lateral neighbour cells: clipped at walls, wrapped when periodic (then 3 distinct ones).
   auto lateral_range = [&](int i, int n, int& lo, int& hi) {
     lo = periodic_ ? i - 1 : std::max(0, i - 1);
@@ -82,7 +82,6 @@ void System::build_list(std::size_t a) {
   int x0, x1, y0, y1;
   lateral_range(ix, cx_, x0, x1);
   lateral_range(iy, cy_, y0, y1);
-  std::vector<int> nbrs;
   for (int z = std::max(0, iz - 1); z <= std::min(cz_ - 1, iz + 1); ++z)
     for (int yy = y0; yy <= y1; ++yy)
       for (int xx = x0; xx <= x1; ++xx) {
@@ -91,101 +90,183 @@ void System::build_list(std::size_t a) {
         for (int kb = cell_start_[c]; kb < cell_start_[c + 1]; ++kb) {
           const int b = cell_items_[kb];
           if (static_cast<std::size_t>(b) == a) continue;
-          if ((bodies_[b].x + image_shift(A.x, bodies_[b].x) - A.x).squaredNorm() >= (2 * Rb + skin) * (2 * Rb + skin)) continue;
-          nbrs.push_back(b);
+          const Vector3d sh = image_shift(xa, x_ref_[b]);
+          if ((x_ref_[b] + sh - xa).squaredNorm() >= reach * reach) continue;
+          PairList p;
+          p.b = b;
+          p.shift = sh;
+          out.push_back(std::move(p));
         }
       }
-  std::sort(nbrs.begin(), nbrs.end());
-  const auto& ca_world = world_clusters_[a];
-  for (int b : nbrs) {
-    const Vector3d sh = image_shift(A.x, bodies_[b].x);
-    const auto& pb = world_[b];
-    const auto& cb = world_clusters_[b];
-    const std::size_t first = L.ij.size();
-    for (std::size_t kc = 0; kc < cb.size(); ++kc) {
-      const auto& cl = tmpl_.clusters[kc];
-      const double reach = Rb + cl.radius + skin;
-      const Vector3d cbk = cb[kc] + sh;
-      if ((cbk - A.x).squaredNorm() > reach * reach) continue;
-      bool near_a = false;  // is this cluster of B near any cluster of A?
-      for (std::size_t ka = 0; ka < ca_world.size() && !near_a; ++ka) {
-        const double rr = cl.radius + tmpl_.clusters[ka].radius + skin;
-        near_a = (ca_world[ka] - cbk).squaredNorm() < rr * rr;
-      }
-      if (!near_a) continue;
-      for (int j = cl.begin; j < cl.end; ++j) {
-        const double rj = tmpl_.spheres[j].radius;
-        const Vector3d rel = pb[j] + sh - A.x;
-        if (rel.squaredNorm() > (Rb + rj + skin) * (Rb + rj + skin)) continue;
-        const Vector3d pl = Rat * rel;
-        // Reach r_i + r_j + skin <= 4 r_max (skin <= 2 r_max) exceeds the 2x2x2 query's
-        // 2 r_max: use 3x3x3.
-        detail::for_near_spheres_wide(tmpl_, pl, [&](int i) {
-          const double rr = tmpl_.spheres[i].radius + rj + skin;
-          if ((pl - tmpl_.spheres[i].pos).squaredNorm() < rr * rr) L.ij.emplace_back(i, j);
-        });
-      }
-    }
-    if (L.ij.size() > first) {
-      std::sort(L.ij.begin() + static_cast<std::ptrdiff_t>(first), L.ij.end());
-      L.b.push_back(b);
-      L.shift.push_back(sh);
-      L.start.push_back(static_cast<int>(L.ij.size()));
-    }
-  }
-  has_list_[a] = 1;
+  std::sort(out.begin(), out.end(), [](const PairList& p, const PairList& q) { return p.b < q.b; });
 }
 
-
-void System::refresh_lists(bool all) {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
-  // Lists are valid while no two spheres have closed in by the skin since the last rebuild. With
-  // D_g the displacement of grain g since then and any common vector c, two spheres closed in by
-  // at most 2 max_g (|D_g - c| + angle_g R_bound): taking c as the mean displacement, a cloud
-  // falling together keeps its lists. Sleepers count with D = 0.
-  bool missing = false;
-  Vector3d mean = Vector3d::Zero();
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
-    if (!bodies_[g].asleep && !has_list_[g]) missing = true;
-    mean += bodies_[g].x - x_ref_[g];
-  }
-  mean /= static_cast<double>(n);
-  double worst = 0;
-  if (point_grain_) {  // no rotation term: compare squared distances, one square root
-    for (std::ptrdiff_t g = 0; g < n; ++g) worst = std::max(worst, (bodies_[g].x - x_ref_[g] - mean).squaredNorm());
-    worst = std::sqrt(worst);
-  } else {
-    for (std::ptrdiff_t g = 0; g < n; ++g) {
-      const double ang = bodies_[g].q.angularDistance(q_ref_[g]);
-      worst = std::max(worst, (bodies_[g].x - x_ref_[g] - mean).norm() + ang * tmpl_.bounding_radius);
+// Sphere pairs of grain a with candidate p.b closer than r_i + r_j + skin now, sorted (i, j),
+// from both grains' current sphere and cluster centres (every sphere, not only the active ones).
+void System::build_pair(std::size_t a, PairList& p) {
+  const Body& A = bodies_[a];
+  const std::size_t b = static_cast<std::size_t>(p.b);
+  const double Rb = tmpl_.bounding_radius, skin = skin_;
+  const Matrix3d Rat = A.q.toRotationMatrix().transpose();
+  p.ij.clear();
+  p.xa = A.x;
+  p.xb = bodies_[b].x;
+  p.qa = A.q;
+  p.qb = bodies_[b].q;
+  p.built = true;
+  const Vector3d& sh = p.shift;
+  const auto& pb = world_[b];
+  const auto& cb = world_clusters_[b];
+  const auto& ca_world = world_clusters_[a];
+  for (std::size_t kc = 0; kc < cb.size(); ++kc) {
+    const auto& cl = tmpl_.clusters[kc];
+    const double reach = Rb + cl.radius + skin;
+    const Vector3d cbk = cb[kc] + sh;
+    if ((cbk - A.x).squaredNorm() > reach * reach) continue;
+    bool near_a = false;  // is this cluster of B near any cluster of A?
+    for (std::size_t ka = 0; ka < ca_world.size() && !near_a; ++ka) {
+      const double rr = cl.radius + tmpl_.clusters[ka].radius + skin;
+      near_a = (ca_world[ka] - cbk).squaredNorm() < rr * rr;
+    }
+    if (!near_a) continue;
+    for (int j = cl.begin; j < cl.end; ++j) {
+      const double rj = tmpl_.spheres[j].radius;
+      const Vector3d rel = pb[j] + sh - A.x;
+      if (rel.squaredNorm() > (Rb + rj + skin) * (Rb + rj + skin)) continue;
+      const Vector3d pl = Rat * rel;
+      // Reach r_i + r_j + skin <= 4 r_max (skin <= 2 r_max) exceeds the 2x2x2 query's
+      // 2 r_max: use 3x3x3.
+      detail::for_near_spheres_wide(tmpl_, pl, [&](int i) {
+        const double rr = tmpl_.spheres[i].radius + rj + skin;
+        if ((pl - tmpl_.spheres[i].pos).squaredNorm() < rr * rr) p.ij.emplace_back(i, j);
+      });
     }
   }
-  // A grain that woke needs a list; building it alone would not bound its neighbours' motion
-  // since their lists were built, so every awake grain is rebuilt.
-  if (!(worst > 0.5 * skin_ || all || missing)) return;
+  std::sort(p.ij.begin(), p.ij.end());
+}
+
+// A pair's sphere list holds every pair that can touch while the two grains' relative motion
+// since its build is under the skin: the translation of b relative to a, plus for each grain
+// its rotation's largest sphere displacement, 2 sin(angle / 2) times the rotation reach.
+bool System::pair_valid(std::size_t a, const PairList& p) const {
+  if (!p.built) return false;
+  const Body &A = bodies_[a], &B = bodies_[static_cast<std::size_t>(p.b)];
+  double closing = ((A.x - p.xa) - (B.x - p.xb)).norm();
+  if (!point_grain_) {
+    auto chord = [](const Eigen::Quaterniond& q, const Eigen::Quaterniond& q0) {
+      const double c = std::min(1.0, std::abs(q.dot(q0)));  // cos(angle / 2)
+      return 2.0 * std::sqrt(std::max(0.0, (1.0 - c) * (1.0 + c)));
+    };
+    closing += (chord(A.q, p.qa) + chord(B.q, p.qb)) * rotation_reach_;
+  }
+  return closing < skin_;
+}
+
+// Grain-level build: cells and candidates anew; a pair already built keeps its sphere list while
+// valid (all: every grain, sleepers too, every list from scratch).
+void System::rebuild_grain_lists(bool all) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   const bool par = par_ || all;
-  // Lists are built from every sphere of every grain: bring the inactive ones up to date.
+  // Pair builds read every sphere of both grains: bring the inactive ones up to date.
 #pragma omp parallel for schedule(static) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g)
     if (!bodies_[g].asleep) {
       sphere_positions(static_cast<std::size_t>(g), world_[g]);
       update_clusters(static_cast<std::size_t>(g));
     }
+  for (std::ptrdiff_t g = 0; g < n; ++g) x_ref_[g] = bodies_[g].x;
   build_cells();
 #pragma omp parallel for schedule(dynamic, 8) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
+    NeighbourList& L = lists_[g];
     if (bodies_[g].asleep && !all) {
       has_list_[g] = 0;
+      L.pairs.clear();
       continue;
     }
-    build_list(static_cast<std::size_t>(g));
-  }
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
-    x_ref_[g] = bodies_[g].x;
-    q_ref_[g] = bodies_[g].q;
+    std::vector<PairList> fresh;
+    find_candidates(static_cast<std::size_t>(g), fresh);
+    if (has_list_[g] && !all) {  // keep the valid sphere lists of pairs that stay candidates
+      auto old = L.pairs.begin();
+      for (PairList& p : fresh) {
+        while (old != L.pairs.end() && old->b < p.b) ++old;
+        if (old != L.pairs.end() && old->b == p.b && old->shift == p.shift && pair_valid(static_cast<std::size_t>(g), *old))
+          p = std::move(*old);
+      }
+    }
+    for (PairList& p : fresh)
+      if (!p.built) build_pair(static_cast<std::size_t>(g), p);
+    L.pairs = std::move(fresh);
+    has_list_[g] = 1;
   }
   ++stats_.list_builds;
   collect_active();
+}
+
+void System::refresh_lists(bool all) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
+  // Candidates stay valid while no two centres have closed in by the skin since the grain-level
+  // build: with D_g the displacement of grain g since then and any common vector c, two centres
+  // closed in by at most 2 max_g |D_g - c|; taking c as the mean displacement, a cloud falling
+  // together keeps its candidates. Sleepers count with D = 0. Orientation does not enter.
+  if (all || cell_start_.empty()) return rebuild_grain_lists(true);
+  Vector3d mean = Vector3d::Zero();
+  for (std::ptrdiff_t g = 0; g < n; ++g) mean += bodies_[g].x - x_ref_[g];
+  mean /= static_cast<double>(n);
+  double worst = 0;
+  for (std::ptrdiff_t g = 0; g < n; ++g) worst = std::max(worst, (bodies_[g].x - x_ref_[g] - mean).squaredNorm());
+  if (std::sqrt(worst) > 0.5 * skin_) return rebuild_grain_lists(false);
+  // Between grain-level builds: a grain that woke gets its candidates, and each awake grain's
+  // pairs that moved by the skin get their sphere lists anew, alone.
+  bool any = false;
+  for (std::ptrdiff_t g = 0; g < n; ++g) {
+    if (bodies_[g].asleep) continue;
+    NeighbourList& L = lists_[g];
+    if (!has_list_[g]) {
+      find_candidates(static_cast<std::size_t>(g), L.pairs);
+      has_list_[g] = 1;
+    }
+    auto& re = rebuilt_[g];
+    re.clear();
+    for (std::size_t k = 0; k < L.pairs.size(); ++k)
+      if (!pair_valid(static_cast<std::size_t>(g), L.pairs[k])) {
+        re.push_back(static_cast<int>(k));
+        need_world_[g] = 1;
+        need_world_[L.pairs[k].b] = 1;
+        any = true;
+      }
+  }
+  if (!any) return;
+  const bool par = par_;
+#pragma omp parallel for schedule(static) if (par)
+  for (std::ptrdiff_t g = 0; g < n; ++g)
+    if (need_world_[g]) {
+      need_world_[g] = 0;
+      if (bodies_[g].asleep) continue;  // a sleeper's cached spheres are where it rests
+      sphere_positions(static_cast<std::size_t>(g), world_[g]);
+      update_clusters(static_cast<std::size_t>(g));
+    }
+#pragma omp parallel for schedule(dynamic, 8) if (par)
+  for (std::ptrdiff_t g = 0; g < n; ++g)
+    for (const int k : rebuilt_[g]) build_pair(static_cast<std::size_t>(g), lists_[g].pairs[static_cast<std::size_t>(k)]);
+  // The spheres the new lists refer to move from now on (the others stay listed until the next
+  // grain-level build: moving a few spheres too many changes nothing).
+  const std::size_t ns = tmpl_.spheres.size();
+  auto activate = [&](std::size_t g, int k) {
+    if (active_flag_[g * ns + static_cast<std::size_t>(k)]) return;
+    active_flag_[g * ns + static_cast<std::size_t>(k)] = 1;
+    active_[g].push_back(k);
+  };
+  for (std::ptrdiff_t g = 0; g < n; ++g) {
+    for (const int k : rebuilt_[g]) {
+      const PairList& p = lists_[g].pairs[static_cast<std::size_t>(k)];
+      for (const auto& [i, j] : p.ij) {
+        activate(static_cast<std::size_t>(g), i);
+        activate(static_cast<std::size_t>(p.b), j);
+      }
+    }
+    rebuilt_[g].clear();
+  }
 }
 
 }  // namespace grainpack::dem

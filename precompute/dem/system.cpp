@@ -67,6 +67,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
     throw std::runtime_error("friction or lubrication: at most " + std::to_string(kWallBase - 1) +
                              " grains of 4095 contact spheres each (contact keys)");
   skin_ = case_.list_skin * tmpl_.max_sphere_radius;  // lists live while no grain moves skin/2
+  for (const auto& sp : tmpl_.spheres) rotation_reach_ = std::max(rotation_reach_, sp.pos.norm());
   cell_ = 2.0 * tmpl_.bounding_radius + skin_;
   cell_x_ = cell_y_ = cell_;
   periodic_ = case_.lateral == "periodic";
@@ -199,8 +200,11 @@ void System::reset_derived() {
   torque_.assign(n, Vector3d::Zero());
   lists_.assign(n, {});
   x_ref_.assign(n, Vector3d::Zero());
-  q_ref_.assign(n, Quaterniond::Identity());
   has_list_.assign(n, 0);
+  need_world_.assign(n, 0);
+  rebuilt_.assign(n, {});
+  active_flag_.assign(n * tmpl_.spheres.size(), 0);
+  cell_start_.clear();  // no grain-level list yet
   springs_.clear();
   springs_out_.assign(n, {});
 }

@@ -34,7 +34,7 @@ struct Stats {
   double max_overlap_frac = 0;  // largest overlap / sphere radius seen
   std::int64_t wakeups = 0;
   std::int64_t contact_evals = 0;  // sphere-pair contact tests that found an overlap
-  std::int64_t list_builds = 0;    // global neighbour-list rebuilds, over restarts
+  std::int64_t list_builds = 0;    // grain-level neighbour-list rebuilds, over restarts
   double wall_s = 0;               // wall time of the run up to the last save, over restarts
 };
 
@@ -68,8 +68,9 @@ class System {
   // The run's wall time so far (this process and those before it), recorded by save().
   void set_wall_time(double s) { stats_.wall_s = s; }
   int n_awake() const;
-  // Grains within the neighbour-list reach of grain g (valid after unbalanced_forces()).
-  const std::vector<int>& neighbours(std::size_t g) const { return lists_[g].b; }
+  // Grains with a sphere pair within the neighbour-list reach of grain g (valid after
+  // unbalanced_forces()).
+  std::vector<int> neighbours(std::size_t g) const;
   double kinetic_energy() const;  // translational + rotational, J
 
   // Move every contact sphere each step instead of only those in neighbour lists (the results
@@ -91,7 +92,11 @@ class System {
   void update_clusters(std::size_t g);                // cluster centres from the pose
   void collect_active();
   void build_cells();
-  void build_list(std::size_t a);
+  struct PairList;
+  void find_candidates(std::size_t a, std::vector<PairList>& out) const;
+  void build_pair(std::size_t a, PairList& p);
+  bool pair_valid(std::size_t a, const PairList& p) const;
+  void rebuild_grain_lists(bool all);
   void refresh_lists(bool all);
   void reset_derived();
   template <bool kAll>
@@ -133,19 +138,32 @@ class System {
   std::vector<std::uint8_t> active_flag_;
   std::vector<std::uint8_t> wake_flag_;
   std::vector<Eigen::Vector3d> force_, torque_;
-  // Per grain: candidate sphere pairs with each neighbour (CSR), valid while no grain has moved
-  // more than skin/2 since the pose recorded at the last build.
+  // Two levels of lists. Per grain, its candidate neighbours: grains whose centres were within
+  // 2 bounding radii + skin at the last grain-level build (x_ref_), valid while no centre has
+  // moved skin/2 relative to the mean. Per candidate pair, its sphere pairs closer than
+  // r_i + r_j + skin, valid while the pair's own relative motion since that pair was built
+  // (translation, and rotation times the bounding radius) stays under the skin: a pair at rest,
+  // or falling with its partner, keeps its list however far others move.
+  struct PairList {
+    int b = 0;
+    bool built = false;
+    // The lattice vector that brings b to its image nearest grain a (lateral = periodic; zero
+    // with walls). Positions are never wrapped, so a list's image stays valid.
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    // Both centres when the sphere pairs were found (b unshifted), and both orientations.
+    Eigen::Vector3d xa = Eigen::Vector3d::Zero(), xb = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond qa = Eigen::Quaterniond::Identity(), qb = Eigen::Quaterniond::Identity();
+    std::vector<std::pair<int, int>> ij;  // sorted (i, j): forces summed in an order lists never change
+  };
   struct NeighbourList {
-    std::vector<int> b, start;
-    std::vector<std::pair<int, int>> ij;
-    // Per neighbour: the lattice vector that brings it to its image nearest grain a (lateral =
-    // periodic; zero with walls). Positions are never wrapped, so a list's images stay valid.
-    std::vector<Eigen::Vector3d> shift;
+    std::vector<PairList> pairs;  // sorted by b
   };
   std::vector<NeighbourList> lists_;
-  std::vector<Eigen::Vector3d> x_ref_;
-  std::vector<Eigen::Quaterniond> q_ref_;
+  std::vector<Eigen::Vector3d> x_ref_;   // centres at the last grain-level build
   std::vector<std::uint8_t> has_list_;
+  std::vector<std::uint8_t> need_world_;  // scratch: grains whose every sphere a pair build reads
+  std::vector<std::vector<int>> rebuilt_;  // scratch: per grain, the pairs rebuilt this step
+  double rotation_reach_ = 0;             // largest sphere-centre distance from a grain's centre, m
   double skin_ = 0;
   static constexpr std::int64_t kParallelSpheres = 2048;  // awake spheres that pay for threads
   static constexpr int kMaxPairContacts = 256;             // touching sphere pairs buffered per grain pair
