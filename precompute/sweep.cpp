@@ -195,8 +195,53 @@ double st_of(const dem::Case& c) {
 }
 
 // A run counts when it stopped at rest, or at its time limit with at most this fraction of its
-// grains still moving (rattlers that never sleep; the same rule as scripts/experiments_csv.py).
+// grains still moving (rattlers that never sleep; the same rule as scripts/experiments_csv.py),
+// or at its time limit on a plateau: g_omega moved by less than its own standard error over the
+// last fifth of the simulated time. At St <= 1 the bed never sleeps whole: the equilibrium checks
+// wake it in waves that settle again, so the awake count at the stop says only where in a wave it
+// fell, and the trace says whether g still moves.
 constexpr double kMaxAwakeAtTimeLimit = 0.05;
+constexpr double kPlateauWindow = 0.2;
+
+// g_omega's change over the last kPlateauWindow of a run's trace (NAN without one).
+double plateau_drift(const std::string& prefix, double g_final) {
+  std::ifstream in(prefix + ".trace.tsv");
+  std::vector<std::pair<double, double>> tg;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    double t, step, awake, ke, gv;
+    if (ls >> t >> step >> awake >> ke >> gv) tg.emplace_back(t, gv);
+  }
+  if (tg.size() < 5) return NAN;
+  const double t_from = (1 - kPlateauWindow) * tg.back().first;
+  for (const auto& [t, gv] : tg)
+    if (t >= t_from) return g_final - gv;
+  return NAN;
+}
+
+// Whether the finished run at prefix counts toward its node; why not in `why`.
+bool run_counts(const std::string& prefix, double& g, double& se, double& chi, std::string& status, std::string& why) {
+  double awake = 0;
+  if (!dem::read_result_g(prefix + ".result.json", g, se, chi, status, &awake)) {
+    why = "no result";
+    return false;
+  }
+  if (status == "equilibrium" || status == "omega_equilibrium") return true;
+  if (status == "time_limit") {
+    if (awake <= kMaxAwakeAtTimeLimit) return true;
+    const double drift = plateau_drift(prefix, g);
+    if (std::abs(drift) <= se) return true;
+    char b[160];
+    std::snprintf(b, sizeof b, "time_limit with %.1f %% of the grains awake and g_omega %+.4f over the last fifth (se %.4f)",
+                  100 * awake, drift, se);
+    why = b;
+    return false;
+  }
+  why = "status " + status;
+  return false;
+}
 
 void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string& command) {
   const std::size_t ns = n_st(s), na = s.shapes.size();
@@ -205,12 +250,10 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
   bool liquid = false;
   for (const auto& j : jobs) {
     const dem::Case c = case_of(s, j);
-    double gv, se, ch, awake = 0;
-    std::string status;
-    if (!dem::read_result_g(c.output_prefix + ".result.json", gv, se, ch, status, &awake)) continue;
-    const bool at_rest = status == "equilibrium" || status == "omega_equilibrium";
-    if (!at_rest && !(status == "time_limit" && awake <= kMaxAwakeAtTimeLimit)) {
-      std::fprintf(stderr, "skipping %s: status %s with %.1f %% of the grains awake\n", j.name.c_str(), status.c_str(), 100 * awake);
+    double gv, se, ch;
+    std::string status, why;
+    if (!run_counts(c.output_prefix, gv, se, ch, status, why)) {
+      if (why != "no result") std::fprintf(stderr, "skipping %s: %s\n", j.name.c_str(), why.c_str());
       continue;
     }
     liquid = dem::has_liquid(c);
@@ -284,7 +327,7 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
     t.meta.push_back({"axes", "chi = d_env/l_env (linear); log10_st = log10 of St = 2 g tau^2 / d_env of the DEM's Stokes drag"});
     t.meta.push_back({"source", "DEM: gp_dem (libgrainpack precompute), frictionless clumped spheres, Kelvin-Voigt contacts at critical damping, background Stokes drag; the paper's low-St protocol (Olmedilla et al., PRE 97, 012910, 2018)"});
   }
-  t.meta.push_back({"g_std", "sample standard deviation over replicas (different seeds); n_runs = replica count; runs stopped at rest, or at their time limit with at most 5 % of the grains awake"});
+  t.meta.push_back({"g_std", "sample standard deviation over replicas (different seeds); n_runs = replica count; runs stopped at rest, or at their time limit with at most 5 % of the grains awake or with g_omega moved by less than its standard error over the last fifth of the run"});
   std::string nodes;
   for (std::size_t b : st_order) nodes += (nodes.empty() ? "" : "; ") + (s.st_nodes.empty() ? std::string("base") : s.st_nodes[b]);
   const std::vector<std::pair<std::string, std::string>> rest = {
@@ -308,11 +351,9 @@ void make_partial_table(const Sweep& s, const std::vector<Job>& jobs, const std:
   const std::size_t ns = n_st(s), na = s.shapes.size();
   std::vector<std::vector<int>> done(na, std::vector<int>(ns, 0));
   for (const auto& j : jobs) {
-    double gv, se, ch, awake = 0;
-    std::string status;
-    if (!dem::read_result_g(case_of(s, j).output_prefix + ".result.json", gv, se, ch, status, &awake)) continue;
-    if (status == "equilibrium" || status == "omega_equilibrium" || (status == "time_limit" && awake <= kMaxAwakeAtTimeLimit))
-      done[j.shape][j.st] = 1;
+    double gv, se, ch;
+    std::string status, why;
+    if (run_counts(case_of(s, j).output_prefix, gv, se, ch, status, why)) done[j.shape][j.st] = 1;
   }
   std::vector<std::size_t> shapes, nodes;
   for (std::size_t a = 0; a < na; ++a)
@@ -402,9 +443,11 @@ int main(int argc, char** argv) {
       for (const auto& j : jobs) {
         const dem::Case c = case_of(s, j);
         double gv, se, ch;
-        std::string status;
-        if (dem::read_result_g(c.output_prefix + ".result.json", gv, se, ch, status)) {
-          std::printf("%-40s done  g = %.4f  %s\n", j.name.c_str(), gv, status.c_str());
+        std::string status, why;
+        const bool counts = run_counts(c.output_prefix, gv, se, ch, status, why);
+        if (why != "no result") {
+          std::printf("%-40s done  g = %.4f  %s%s\n", j.name.c_str(), gv, status.c_str(),
+                      counts ? "" : ("  NOT COUNTED: " + why + " (delete its result to rerun)").c_str());
           ++done;
         } else {
           std::printf("%-40s %s\n", j.name.c_str(), fs::exists(c.output_prefix + ".ckpt") ? "started" : "to do");

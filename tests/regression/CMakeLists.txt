@@ -58,6 +58,11 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
     COMMAND gp_sweep list ${CMAKE_CURRENT_SOURCE_DIR}/sweep/st_nodes.sweep)
   set_tests_properties(regression.sweep_st_nodes_list PROPERTIES LABELS regression
     PASS_REGULAR_EXPRESSION "ball_slow_s1 +to do\nball_air_s1 +to do\nball_slow_s2 +to do\nball_air_s2 +to do\n0 of 4 jobs done")
+  # A time-limited run counts on a plateau of g_omega, not by the awake count at its stop.
+  add_test(NAME regression.sweep_plateau_rule
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gp_sweep> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/sweep
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_plateau -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plateau.cmake)
+  set_tests_properties(regression.sweep_plateau_rule PROPERTIES LABELS regression)
   add_test(NAME regression.sweep_st_nodes_case
     COMMAND gp_sweep case ${CMAKE_CURRENT_SOURCE_DIR}/sweep/st_nodes.sweep ball_air_s2)
   set_tests_properties(regression.sweep_st_nodes_case PROPERTIES LABELS regression
