@@ -43,27 +43,25 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
   const Vector3d wa = omega_[a];
   const NeighbourList& nl = lists_[a];
   const auto& pa = world_[a];
-  for (const PairList& pl : nl.pairs) {
-    if (pl.ij.empty()) continue;
-    const std::size_t b = static_cast<std::size_t>(pl.b);
+  for (std::size_t k = 0; k < nl.b.size(); ++k) {
+    const std::size_t b = static_cast<std::size_t>(nl.b[k]);
     const Body& B = bodies_[b];
     const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
     const auto& pb = world_[b];
-    const Vector3d& sh = pl.shift;  // b's image nearest a (zero with walls)
+    const Vector3d& sh = nl.shift[k];  // b's image nearest a (zero with walls)
     const Vector3d xb = B.x + sh;
     // The sphere pairs of this grain pair that touch now. Two grains meeting on a face touch
     // through many pairs at once: the pair's dashpots share one critical damping (each gets
     // 1/sqrt(n) of its own), else the contact is n-fold overdamped and the explicit step
     // oscillates (the stiffness grows only as n, the damping rate as n^(3/2)).
-    const int n_pairs = static_cast<int>(pl.ij.size());
     int touching[kMaxPairContacts];
     int n_touch = 0;
     auto overlaps = [&](int e) {
-      const auto [i, j] = pl.ij[e];
+      const auto [i, j] = nl.ij[e];
       const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] + sh - pa[i]).squaredNorm();
       return d2 < rr * rr && d2 != 0;
     };
-    for (int e = 0; e < n_pairs; ++e)
+    for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
       if (overlaps(e)) {
         if (n_touch < kMaxPairContacts) touching[n_touch] = e;
         ++n_touch;
@@ -71,7 +69,7 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
     if (n_touch == 0) continue;
     const double share = 1.0 / std::sqrt(static_cast<double>(n_touch));
     auto contact = [&](int e) {
-      const auto [i, j] = pl.ij[e];
+      const auto [i, j] = nl.ij[e];
       const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
       const Vector3d d = pb[j] + sh - pa[i];
       const double dist = d.norm(), delta = ri + rj - dist;
@@ -123,7 +121,7 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
     if (n_touch <= kMaxPairContacts)
       for (int q = 0; q < n_touch; ++q) contact(touching[q]);
     else  // more touching pairs than the buffer holds: test them again
-      for (int e = 0; e < n_pairs; ++e)
+      for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
         if (overlaps(e)) contact(e);
   }
   // Semirigid walls x = 0, Lx, y = 0, Ly and the floor z = 0, on the contact spheres; a stiff

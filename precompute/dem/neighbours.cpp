@@ -21,10 +21,11 @@ void System::collect_active() {
   active_flag_.assign(n * ns, 0);
   for (std::size_t a = 0; a < n; ++a) {
     if (!has_list_[a]) continue;
-    for (const PairList& p : lists_[a].pairs)
-      for (const auto& [i, j] : p.ij) {
-        active_flag_[a * ns + i] = 1;
-        active_flag_[static_cast<std::size_t>(p.b) * ns + j] = 1;
+    const NeighbourList& nl = lists_[a];
+    for (std::size_t k = 0; k < nl.b.size(); ++k)
+      for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
+        active_flag_[a * ns + nl.ij[e].first] = 1;
+        active_flag_[static_cast<std::size_t>(nl.b[k]) * ns + nl.ij[e].second] = 1;
       }
   }
   for (std::size_t a = 0; a < n; ++a) {
@@ -35,9 +36,10 @@ void System::collect_active() {
 }
 
 std::vector<int> System::neighbours(std::size_t g) const {
+  const NeighbourList& nl = lists_[g];
   std::vector<int> out;
-  for (const PairList& p : lists_[g].pairs)
-    if (!p.ij.empty()) out.push_back(p.b);
+  for (std::size_t k = 0; k < nl.b.size(); ++k)
+    if (nl.start[k + 1] > nl.start[k]) out.push_back(nl.b[k]);
   return out;
 }
 
@@ -69,10 +71,10 @@ void System::build_cells() {
 
 // The candidate neighbours of grain a, sorted, from the cell list of the last grain-level build:
 // grains whose centres were then within 2 bounding radii + skin (their sphere pairs unbuilt).
-void System::find_candidates(std::size_t a, std::vector<PairList>& out) const {
+void System::find_candidates(std::size_t a, NeighbourList& out) const {
   const double Rb = tmpl_.bounding_radius, reach = 2 * Rb + skin_;
   const Vector3d& xa = x_ref_[a];
-  out.clear();
+  out.b.clear();
   const int ix = cell_of(xa.x(), cell_x_, cx_), iy = cell_of(xa.y(), cell_y_, cy_), iz = std::clamp(int(xa.z() / cell_), 0, cz_ - 1);
   // Lateral neighbour cells: clipped at walls, wrapped when periodic (then 3 distinct ones).
   auto lateral_range = [&](int i, int n, int& lo, int& hi) {
@@ -90,31 +92,33 @@ void System::find_candidates(std::size_t a, std::vector<PairList>& out) const {
         for (int kb = cell_start_[c]; kb < cell_start_[c + 1]; ++kb) {
           const int b = cell_items_[kb];
           if (static_cast<std::size_t>(b) == a) continue;
-          const Vector3d sh = image_shift(xa, x_ref_[b]);
-          if ((x_ref_[b] + sh - xa).squaredNorm() >= reach * reach) continue;
-          PairList p;
-          p.b = b;
-          p.shift = sh;
-          out.push_back(std::move(p));
+          if ((x_ref_[b] + image_shift(xa, x_ref_[b]) - xa).squaredNorm() >= reach * reach) continue;
+          out.b.push_back(b);
         }
       }
-  std::sort(out.begin(), out.end(), [](const PairList& p, const PairList& q) { return p.b < q.b; });
+  std::sort(out.b.begin(), out.b.end());
+  out.shift.resize(out.b.size());
+  for (std::size_t k = 0; k < out.b.size(); ++k) out.shift[k] = image_shift(xa, x_ref_[out.b[k]]);
+  out.ref.assign(out.b.size(), PairRef{});
+  out.start.assign(out.b.size() + 1, 0);
+  out.ij.clear();
 }
 
-// Sphere pairs of grain a with candidate p.b closer than r_i + r_j + skin now, sorted (i, j),
-// from both grains' current sphere and cluster centres (every sphere, not only the active ones).
-void System::build_pair(std::size_t a, PairList& p) {
+// Appends to ij the sphere pairs of grain a with candidate b (at image shift) closer than
+// r_i + r_j + skin now, sorted (i, j), from both grains' current sphere and cluster centres
+// (every sphere, not only the active ones), and records both poses in ref.
+void System::build_pair(std::size_t a, int b, const Vector3d& sh, PairRef& ref, std::vector<std::pair<int, int>>& ij) const {
   const Body& A = bodies_[a];
-  const std::size_t b = static_cast<std::size_t>(p.b);
+  ref = {true, A.x, bodies_[b].x, A.q, bodies_[b].q};
+  if (point_grain_) {
+    // One sphere each: the candidate reach is the sphere reach, so the pair stays listed as long
+    // as the candidates are valid (the grain-level criterion), wherever it is now.
+    ij.emplace_back(0, 0);
+    return;
+  }
   const double Rb = tmpl_.bounding_radius, skin = skin_;
   const Matrix3d Rat = A.q.toRotationMatrix().transpose();
-  p.ij.clear();
-  p.xa = A.x;
-  p.xb = bodies_[b].x;
-  p.qa = A.q;
-  p.qb = bodies_[b].q;
-  p.built = true;
-  const Vector3d& sh = p.shift;
+  const std::size_t first = ij.size();
   const auto& pb = world_[b];
   const auto& cb = world_clusters_[b];
   const auto& ca_world = world_clusters_[a];
@@ -138,29 +142,57 @@ void System::build_pair(std::size_t a, PairList& p) {
       // 2 r_max: use 3x3x3.
       detail::for_near_spheres_wide(tmpl_, pl, [&](int i) {
         const double rr = tmpl_.spheres[i].radius + rj + skin;
-        if ((pl - tmpl_.spheres[i].pos).squaredNorm() < rr * rr) p.ij.emplace_back(i, j);
+        if ((pl - tmpl_.spheres[i].pos).squaredNorm() < rr * rr) ij.emplace_back(i, j);
       });
     }
   }
-  std::sort(p.ij.begin(), p.ij.end());
+  std::sort(ij.begin() + static_cast<std::ptrdiff_t>(first), ij.end());
 }
 
 // A pair's sphere list holds every pair that can touch while the two grains' relative motion
 // since its build is under the skin: the translation of b relative to a, plus for each grain
 // its rotation's largest sphere displacement, 2 sin(angle / 2) times the rotation reach.
-bool System::pair_valid(std::size_t a, const PairList& p) const {
-  if (!p.built) return false;
-  const Body &A = bodies_[a], &B = bodies_[static_cast<std::size_t>(p.b)];
-  double closing = ((A.x - p.xa) - (B.x - p.xb)).norm();
-  if (!point_grain_) {
-    auto chord = [](const Eigen::Quaterniond& q, const Eigen::Quaterniond& q0) {
-      const double c = std::min(1.0, std::abs(q.dot(q0)));  // cos(angle / 2)
-      return 2.0 * std::sqrt(std::max(0.0, (1.0 - c) * (1.0 + c)));
-    };
-    closing += (chord(A.q, p.qa) + chord(B.q, p.qb)) * rotation_reach_;
-  }
+bool System::pair_valid(std::size_t a, int b, const PairRef& ref) const {
+  if (!ref.built) return false;
+  if (point_grain_) return true;  // valid with the candidates (build_pair)
+  const Body &A = bodies_[a], &B = bodies_[static_cast<std::size_t>(b)];
+  auto chord = [](const Eigen::Quaterniond& q, const Eigen::Quaterniond& q0) {
+    const double c = std::min(1.0, std::abs(q.dot(q0)));  // cos(angle / 2)
+    return 2.0 * std::sqrt(std::max(0.0, (1.0 - c) * (1.0 + c)));
+  };
+  const double closing = ((A.x - ref.xa) - (B.x - ref.xb)).norm() + (chord(A.q, ref.qa) + chord(B.q, ref.qb)) * rotation_reach_;
   return closing < skin_;
 }
+
+// Grain a's lists anew from its candidates L (b, shift, ref): the candidates listed in `rebuild`
+// (sorted) or, with rebuild = nullptr, those whose ref is not built get their sphere pairs found;
+// the others keep theirs from `old` (the same candidates in the same order) or, with old = nullptr,
+// from L itself.
+namespace {
+template <class List, class Build>
+void splice_lists(List& L, const List* old_list, const std::vector<int>* rebuild, Build&& build) {
+  const List& src = old_list ? *old_list : L;
+  // Built in scratch, then copied into L's own storage: lists keep their capacity and place, and
+  // a step walks them in memory order (reallocating each build scatters them: 20 % slower).
+  static thread_local std::vector<std::pair<int, int>> ij;
+  static thread_local std::vector<int> start;
+  ij.clear();
+  start.assign(1, 0);
+  std::size_t r = 0;
+  for (std::size_t k = 0; k < L.b.size(); ++k) {
+    const bool again = rebuild ? (r < rebuild->size() && (*rebuild)[r] == static_cast<int>(k)) : !L.ref[k].built;
+    if (again) {
+      build(k, ij);
+      if (rebuild) ++r;
+    } else {
+      ij.insert(ij.end(), src.ij.begin() + src.start[k], src.ij.begin() + src.start[k + 1]);
+    }
+    start.push_back(static_cast<int>(ij.size()));
+  }
+  L.ij.assign(ij.begin(), ij.end());
+  L.start.assign(start.begin(), start.end());
+}
+}  // namespace
 
 // Grain-level build: cells and candidates anew; a pair already built keeps its sphere list while
 // valid (all: every grain, sleepers too, every list from scratch).
@@ -178,26 +210,47 @@ void System::rebuild_grain_lists(bool all) {
   build_cells();
 #pragma omp parallel for schedule(dynamic, 8) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
-    NeighbourList& L = lists_[g];
+    const std::size_t a = static_cast<std::size_t>(g);
+    NeighbourList& L = lists_[a];
     if (bodies_[g].asleep && !all) {
-      has_list_[g] = 0;
-      L.pairs.clear();
+      has_list_[a] = 0;
+      L.b.clear();
+      L.start.assign(1, 0);
+      L.ij.clear();
+      L.shift.clear();
+      L.ref.clear();
       continue;
     }
-    std::vector<PairList> fresh;
-    find_candidates(static_cast<std::size_t>(g), fresh);
-    if (has_list_[g] && !all) {  // keep the valid sphere lists of pairs that stay candidates
-      auto old = L.pairs.begin();
-      for (PairList& p : fresh) {
-        while (old != L.pairs.end() && old->b < p.b) ++old;
-        if (old != L.pairs.end() && old->b == p.b && old->shift == p.shift && pair_valid(static_cast<std::size_t>(g), *old))
-          p = std::move(*old);
+    static thread_local NeighbourList fresh, kept;
+    find_candidates(a, fresh);
+    // Old lists matched by candidate, -1 where it has none to keep.
+    std::vector<int> from(fresh.b.size(), -1);
+    if (has_list_[a] && !all) {
+      std::size_t ko = 0;
+      for (std::size_t k = 0; k < fresh.b.size(); ++k) {
+        while (ko < L.b.size() && L.b[ko] < fresh.b[k]) ++ko;
+        if (ko < L.b.size() && L.b[ko] == fresh.b[k] && L.shift[ko] == fresh.shift[k] && pair_valid(a, L.b[ko], L.ref[ko])) {
+          from[k] = static_cast<int>(ko);
+          fresh.ref[k] = L.ref[ko];
+        }
       }
     }
-    for (PairList& p : fresh)
-      if (!p.built) build_pair(static_cast<std::size_t>(g), p);
-    L.pairs = std::move(fresh);
-    has_list_[g] = 1;
+    // Kept candidates copy their old range: lay the old list out in the fresh list's order.
+    kept.ij.clear();
+    kept.start.assign(1, 0);
+    for (std::size_t k = 0; k < fresh.b.size(); ++k) {
+      if (from[k] >= 0) kept.ij.insert(kept.ij.end(), L.ij.begin() + L.start[from[k]], L.ij.begin() + L.start[from[k] + 1]);
+      kept.start.push_back(static_cast<int>(kept.ij.size()));
+    }
+    splice_lists(fresh, &kept, nullptr, [&](std::size_t k, std::vector<std::pair<int, int>>& ij) {
+      build_pair(a, fresh.b[k], fresh.shift[k], fresh.ref[k], ij);
+    });
+    L.b.assign(fresh.b.begin(), fresh.b.end());
+    L.shift.assign(fresh.shift.begin(), fresh.shift.end());
+    L.ref.assign(fresh.ref.begin(), fresh.ref.end());
+    L.start.assign(fresh.start.begin(), fresh.start.end());
+    L.ij.assign(fresh.ij.begin(), fresh.ij.end());
+    has_list_[a] = 1;
   }
   ++stats_.list_builds;
   collect_active();
@@ -223,16 +276,18 @@ void System::refresh_lists(bool all) {
     if (bodies_[g].asleep) continue;
     NeighbourList& L = lists_[g];
     if (!has_list_[g]) {
-      find_candidates(static_cast<std::size_t>(g), L.pairs);
+      find_candidates(static_cast<std::size_t>(g), L);
       has_list_[g] = 1;
+    } else if (point_grain_) {
+      continue;  // its pairs live as long as its candidates
     }
     auto& re = rebuilt_[g];
     re.clear();
-    for (std::size_t k = 0; k < L.pairs.size(); ++k)
-      if (!pair_valid(static_cast<std::size_t>(g), L.pairs[k])) {
+    for (std::size_t k = 0; k < L.b.size(); ++k)
+      if (!pair_valid(static_cast<std::size_t>(g), L.b[k], L.ref[k])) {
         re.push_back(static_cast<int>(k));
         need_world_[g] = 1;
-        need_world_[L.pairs[k].b] = 1;
+        need_world_[L.b[k]] = 1;
         any = true;
       }
   }
@@ -247,8 +302,14 @@ void System::refresh_lists(bool all) {
       update_clusters(static_cast<std::size_t>(g));
     }
 #pragma omp parallel for schedule(dynamic, 8) if (par)
-  for (std::ptrdiff_t g = 0; g < n; ++g)
-    for (const int k : rebuilt_[g]) build_pair(static_cast<std::size_t>(g), lists_[g].pairs[static_cast<std::size_t>(k)]);
+  for (std::ptrdiff_t g = 0; g < n; ++g) {
+    if (rebuilt_[g].empty()) continue;
+    const std::size_t a = static_cast<std::size_t>(g);
+    NeighbourList& L = lists_[a];
+    splice_lists(L, static_cast<const NeighbourList*>(nullptr), &rebuilt_[g], [&](std::size_t k, std::vector<std::pair<int, int>>& ij) {
+      build_pair(a, L.b[k], L.shift[k], L.ref[k], ij);
+    });
+  }
   // The spheres the new lists refer to move from now on (the others stay listed until the next
   // grain-level build: moving a few spheres too many changes nothing).
   const std::size_t ns = tmpl_.spheres.size();
@@ -258,13 +319,12 @@ void System::refresh_lists(bool all) {
     active_[g].push_back(k);
   };
   for (std::ptrdiff_t g = 0; g < n; ++g) {
-    for (const int k : rebuilt_[g]) {
-      const PairList& p = lists_[g].pairs[static_cast<std::size_t>(k)];
-      for (const auto& [i, j] : p.ij) {
-        activate(static_cast<std::size_t>(g), i);
-        activate(static_cast<std::size_t>(p.b), j);
+    const NeighbourList& L = lists_[g];
+    for (const int k : rebuilt_[g])
+      for (int e = L.start[k]; e < L.start[k + 1]; ++e) {
+        activate(static_cast<std::size_t>(g), L.ij[e].first);
+        activate(static_cast<std::size_t>(L.b[k]), L.ij[e].second);
       }
-    }
     rebuilt_[g].clear();
   }
 }

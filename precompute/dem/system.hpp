@@ -92,10 +92,11 @@ class System {
   void update_clusters(std::size_t g);                // cluster centres from the pose
   void collect_active();
   void build_cells();
-  struct PairList;
-  void find_candidates(std::size_t a, std::vector<PairList>& out) const;
-  void build_pair(std::size_t a, PairList& p);
-  bool pair_valid(std::size_t a, const PairList& p) const;
+  struct NeighbourList;
+  struct PairRef;
+  void find_candidates(std::size_t a, NeighbourList& out) const;
+  void build_pair(std::size_t a, int b, const Eigen::Vector3d& shift, PairRef& ref, std::vector<std::pair<int, int>>& ij) const;
+  bool pair_valid(std::size_t a, int b, const PairRef& ref) const;
   void rebuild_grain_lists(bool all);
   void refresh_lists(bool all);
   void reset_derived();
@@ -142,27 +143,29 @@ class System {
   // 2 bounding radii + skin at the last grain-level build (x_ref_), valid while no centre has
   // moved skin/2 relative to the mean. Per candidate pair, its sphere pairs closer than
   // r_i + r_j + skin, valid while the pair's own relative motion since that pair was built
-  // (translation, and rotation times the bounding radius) stays under the skin: a pair at rest,
+  // (translation, and rotation times the rotation reach) stays under the skin: a pair at rest,
   // or falling with its partner, keeps its list however far others move.
-  struct PairList {
-    int b = 0;
+  struct PairRef {
     bool built = false;
-    // The lattice vector that brings b to its image nearest grain a (lateral = periodic; zero
-    // with walls). Positions are never wrapped, so a list's image stays valid.
-    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
     // Both centres when the sphere pairs were found (b unshifted), and both orientations.
     Eigen::Vector3d xa = Eigen::Vector3d::Zero(), xb = Eigen::Vector3d::Zero();
     Eigen::Quaterniond qa = Eigen::Quaterniond::Identity(), qb = Eigen::Quaterniond::Identity();
-    std::vector<std::pair<int, int>> ij;  // sorted (i, j): forces summed in an order lists never change
   };
+  // Per grain, CSR by candidate (sorted by b), sphere pairs sorted (i, j) within each: forces are
+  // summed in an order that no list build changes (restarts stay bit-for-bit).
   struct NeighbourList {
-    std::vector<PairList> pairs;  // sorted by b
+    std::vector<int> b, start;
+    std::vector<std::pair<int, int>> ij;
+    // Per candidate: the lattice vector that brings it to its image nearest grain a (lateral =
+    // periodic; zero with walls). Positions are never wrapped, so a list's images stay valid.
+    std::vector<Eigen::Vector3d> shift;
+    std::vector<PairRef> ref;
   };
   std::vector<NeighbourList> lists_;
   std::vector<Eigen::Vector3d> x_ref_;   // centres at the last grain-level build
   std::vector<std::uint8_t> has_list_;
   std::vector<std::uint8_t> need_world_;  // scratch: grains whose every sphere a pair build reads
-  std::vector<std::vector<int>> rebuilt_;  // scratch: per grain, the pairs rebuilt this step
+  std::vector<std::vector<int>> rebuilt_;  // scratch: per grain, the candidates rebuilt this step
   double rotation_reach_ = 0;             // largest sphere-centre distance from a grain's centre, m
   double skin_ = 0;
   static constexpr std::int64_t kParallelSpheres = 2048;  // awake spheres that pay for threads

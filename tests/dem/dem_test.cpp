@@ -362,6 +362,30 @@ TEST(ActiveSpheresTest, ListSkinChangesNothingButTheRebuilds) {
   expect_same_grains(a, b);
 }
 
+// A grain pair rebuilds its sphere list when its own relative motion reaches the skin, not when
+// any grain anywhere does: with friction, sleepers that wake and periodic images, a thin skin
+// (many pair rebuilds between grain-level builds) and a thick one give the same bed, bit for bit.
+TEST(ActiveSpheresTest, PairListRebuildsChangeNothingInAFrictionalPeriodicBed) {
+  Case c = small_dendrite_case();
+  c.friction = 0.3;
+  c.wall_friction = 0.3;
+  c.lateral = "periodic";
+  c.list_skin = 0.25;
+  Case wide = c;
+  wide.list_skin = 2;
+  System a(c, make_template(c)), b(wide, make_template(wide));
+  a.initialise();
+  b.initialise();
+  for (int k = 0; k < 9000; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_GT(a.stats().contact_evals, 0);
+  EXPECT_EQ(a.stats().contact_evals, b.stats().contact_evals);
+  EXPECT_GT(a.stats().list_builds, b.stats().list_builds);
+  expect_same_grains(a, b);
+}
+
 TEST(SleepTest, RestingGrainSleepsAndWakesWhenHit) {
   test::SphereOnSleeper scene(0.0, 2e-3);
   System& s = scene.s;
