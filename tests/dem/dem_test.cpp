@@ -344,23 +344,27 @@ TEST(ActiveSpheresTest, MovingOnlyListedSpheresChangesNothing) {
   expect_same_grains(a, b);
 }
 
-// The list skin decides how often lists are rebuilt and how many candidate pairs they hold, not
-// which pairs touch: forces, summed in (neighbour, i, j) order, and trajectories are the same.
-TEST(ActiveSpheresTest, ListSkinChangesNothingButTheRebuilds) {
-  Case c = small_dendrite_case();
+// Runs case c with its list skin and with skin 2 for `steps` steps side by side: the same
+// trajectories bit for bit, the same touching pairs, fewer grain-level builds with the thicker skin.
+void expect_skin_changes_nothing(Case c, int steps) {
   Case wide = c;
   wide.list_skin = 2;
   System a(c, make_template(c)), b(wide, make_template(wide));
   a.initialise();
   b.initialise();
-  for (int k = 0; k < 6000; ++k) {
+  for (int k = 0; k < steps; ++k) {
     a.step();
     b.step();
   }
   EXPECT_GT(a.stats().contact_evals, 0);
+  EXPECT_EQ(a.stats().contact_evals, b.stats().contact_evals);
   EXPECT_LT(b.stats().list_builds, a.stats().list_builds);
   expect_same_grains(a, b);
 }
+
+// The list skin decides how often lists are rebuilt and how many candidate pairs they hold, not
+// which pairs touch: forces, summed in (neighbour, i, j) order, and trajectories are the same.
+TEST(ActiveSpheresTest, ListSkinChangesNothingButTheRebuilds) { expect_skin_changes_nothing(small_dendrite_case(), 6000); }
 
 // A grain pair rebuilds its sphere list when its own relative motion reaches the skin, not when
 // any grain anywhere does: with friction, sleepers that wake and periodic images, a thin skin
@@ -371,19 +375,7 @@ TEST(ActiveSpheresTest, PairListRebuildsChangeNothingInAFrictionalPeriodicBed) {
   c.wall_friction = 0.3;
   c.lateral = "periodic";
   c.list_skin = 0.25;
-  Case wide = c;
-  wide.list_skin = 2;
-  System a(c, make_template(c)), b(wide, make_template(wide));
-  a.initialise();
-  b.initialise();
-  for (int k = 0; k < 9000; ++k) {
-    a.step();
-    b.step();
-  }
-  EXPECT_GT(a.stats().contact_evals, 0);
-  EXPECT_EQ(a.stats().contact_evals, b.stats().contact_evals);
-  EXPECT_GT(a.stats().list_builds, b.stats().list_builds);
-  expect_same_grains(a, b);
+  expect_skin_changes_nothing(c, 9000);
 }
 
 TEST(SleepTest, RestingGrainSleepsAndWakesWhenHit) {
