@@ -276,8 +276,11 @@ RunResult run_case(const Case& c, bool quiet) {
   auto in_scope = [&](int g) { return !omega_scope || sys.bodies()[g].x.z() < z_stop; };
   auto scope_at_rest = [&] { return omega_scope ? region_settled(sys, z_stop) : sys.at_rest(); };
   r.status = omega_scope ? "omega_equilibrium" : "equilibrium";
+  // Without sleeping a failed check wakes no one, and the kinetic energy that passed it stays low:
+  // the next check waits sleep_steps steps (checking every step costs a full list build each).
+  std::int64_t next_check_step = 0;
   for (;;) {
-    if (scope_at_rest()) {
+    if (sys.stats().steps >= next_check_step && scope_at_rest()) {
       // Mechanical equilibrium check on every grain in scope; wake any that is not balanced.
       const auto F = sys.unbalanced_forces();
       int woken = 0;
@@ -299,6 +302,7 @@ RunResult run_case(const Case& c, bool quiet) {
           ++woken_all;
         }
       if (woken == 0) break;
+      if (!c.sleep) next_check_step = sys.stats().steps + c.sleep_steps;
       if (!quiet) std::fprintf(stderr, "equilibrium check: woke %d unbalanced grains (%d with their neighbours)\n", woken, woken_all);
     }
     if (sys.stats().time >= c.max_time_s) {
