@@ -23,21 +23,7 @@ import os
 import re
 import sys
 
-def plateau_drift(trace, g_final):
-    """g_omega's change over the last fifth of a run's trace (gp_sweep's rule: a time-limited run
-    counts with at most 5 % of its grains awake, or on this plateau within its standard error)."""
-    rows = []
-    if os.path.exists(trace):
-        with open(trace) as f:
-            for line in f:
-                if line.strip() and not line.startswith("#"):
-                    v = line.split()
-                    rows.append((float(v[0]), float(v[4])))
-    if len(rows) < 5:
-        return float("nan")
-    t_from = 0.8 * rows[-1][0]
-    return next(g_final - g for t, g in rows if t >= t_from)
-
+import run_rules
 
 runs = sys.argv[1] if len(sys.argv) > 1 else "runs/experiments_periodic"
 dendrite_runs = sys.argv[2] if len(sys.argv) > 2 else "runs/experiments_periodic_1002"
@@ -55,11 +41,9 @@ for shape in ("sphere", "dendrite45"):
                 continue
             with open(path) as f:
                 r = json.load(f)
-            if r["status"] == "time_limit" and r["run"]["awake_at_stop"] > 0.05 * int(r["inputs"]["n_grains"]):
-                drift = plateau_drift(path[: -len(".result.json")] + ".trace.tsv", r["g_omega"])
-                if not abs(drift) <= r["g_omega_bootstrap_se"]:
-                    sys.exit(f"{path}: stopped at the time limit with {r['run']['awake_at_stop']} grains awake and g_omega "
-                             f"{drift:+.4f} over the last fifth: not a packing")
+            if not run_rules.counts(path, r):
+                sys.exit(f"{path}: stopped at the time limit with {r['run']['awake_at_stop']} grains awake and g_omega "
+                         f"{run_rules.plateau_drift(path, r['g_omega']):+.4f} over the last fifth: not a packing")
             g.append(r["g_omega"])
             se.append(r["g_omega_bootstrap_se"])
             st = r["groups"]["stokes_number"]

@@ -11,7 +11,9 @@ paper's experiments (Fig. 9 / Sec. V B: glycerol and air for spheres and theta =
 dendrites) and the calibrated model's runs of the experiments (docs/validation/experiments.csv).
 g_vs_chi_by_st.png: g against chi at each St node, dendritic and globular families (spheres at
 chi = 1 in both), with Eq. (11) of the paper, a correlation of its low-St DEM.
-Runs count as in gp_sweep's table: at rest, or at the time limit with at most 5 % awake.
+Runs count as in gp_sweep's table: at rest, or at the time limit with at most 5 % awake or on
+a plateau of g (drift over the last fifth within the run's standard error). St < 1 is shaded:
+there the runs made with sleeping grains are biased low (docs/validation.md section 13).
 Needs Debian's python3-matplotlib (call /usr/bin/python3).
 """
 import collections
@@ -24,6 +26,8 @@ import re
 import sys
 
 import matplotlib
+
+import run_rules
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -39,8 +43,7 @@ for path in sorted(glob.glob(os.path.join(runs, "*.result.json"))):
     if not m:
         continue
     r = json.load(open(path))
-    awake = r["run"].get("awake_at_stop", 0) / float(r["resolved_inputs"]["n_grains"])
-    if r["status"] not in ("equilibrium", "omega_equilibrium") and not (r["status"] == "time_limit" and awake <= 0.05):
+    if not run_rules.counts(path, r):
         continue
     shape = m.group(1)
     st = r["groups"]["stokes_number"]
@@ -79,6 +82,8 @@ for shape, colour in (("sphere", "tab:red"), ("dendrite45", "tab:orange")):
     ax.errorbar([float(r["st"]) for r in e], [float(r["g_exp"]) for r in e], yerr=[float(r["g_exp_err"]) for r in e],
                 fmt="*", color=colour, ms=12, capsize=3, label=f"{shape}: experiment (paper, Sec. V B)")
 ax.set_xscale("log")
+# Runs with sleeping grains at St < 1 pack looser than without (docs/validation.md section 13).
+ax.axvspan(ax.get_xlim()[0], 1.0, color="0.85", alpha=0.5, zorder=0, label="St < 1: sleeping biases g low (validation.md §13)")
 ax.set_xlabel("St (Eq. 9)")
 ax.set_ylabel("g (Voronoi, in Omega)")
 ax.set_title(f"Packing fraction against Stokes number: table sweep, {runs} (finished nodes)")
