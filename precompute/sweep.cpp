@@ -221,26 +221,25 @@ double plateau_drift(const std::string& prefix, double g_final) {
   return NAN;
 }
 
-// Whether the finished run at prefix counts toward its node; why not in `why`.
-bool run_counts(const std::string& prefix, double& g, double& se, double& chi, std::string& status, std::string& why) {
+enum class RunState { none, counts, not_counted };  // no result yet; a result that counts; one that does not
+
+// The state of the run at prefix; for a result that does not count, why in `why`.
+RunState run_state(const std::string& prefix, double& g, double& se, double& chi, std::string& status, std::string& why) {
   double awake = 0;
-  if (!dem::read_result_g(prefix + ".result.json", g, se, chi, status, &awake)) {
-    why = "no result";
-    return false;
-  }
-  if (status == "equilibrium" || status == "omega_equilibrium") return true;
+  if (!dem::read_result_g(prefix + ".result.json", g, se, chi, status, &awake)) return RunState::none;
+  if (status == "equilibrium" || status == "omega_equilibrium") return RunState::counts;
   if (status == "time_limit") {
-    if (awake <= kMaxAwakeAtTimeLimit) return true;
+    if (awake <= kMaxAwakeAtTimeLimit) return RunState::counts;
     const double drift = plateau_drift(prefix, g);
-    if (std::abs(drift) <= se) return true;
+    if (std::abs(drift) <= se) return RunState::counts;
     char b[160];
     std::snprintf(b, sizeof b, "time_limit with %.1f %% of the grains awake and g_omega %+.4f over the last fifth (se %.4f)",
                   100 * awake, drift, se);
     why = b;
-    return false;
+    return RunState::not_counted;
   }
   why = "status " + status;
-  return false;
+  return RunState::not_counted;
 }
 
 void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string& command) {
@@ -252,8 +251,9 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
     const dem::Case c = case_of(s, j);
     double gv, se, ch;
     std::string status, why;
-    if (!run_counts(c.output_prefix, gv, se, ch, status, why)) {
-      if (why != "no result") std::fprintf(stderr, "skipping %s: %s\n", j.name.c_str(), why.c_str());
+    const RunState state = run_state(c.output_prefix, gv, se, ch, status, why);
+    if (state != RunState::counts) {
+      if (state == RunState::not_counted) std::fprintf(stderr, "skipping %s: %s\n", j.name.c_str(), why.c_str());
       continue;
     }
     liquid = dem::has_liquid(c);
@@ -353,7 +353,7 @@ void make_partial_table(const Sweep& s, const std::vector<Job>& jobs, const std:
   for (const auto& j : jobs) {
     double gv, se, ch;
     std::string status, why;
-    if (run_counts(case_of(s, j).output_prefix, gv, se, ch, status, why)) done[j.shape][j.st] = 1;
+    if (run_state(case_of(s, j).output_prefix, gv, se, ch, status, why) == RunState::counts) done[j.shape][j.st] = 1;
   }
   std::vector<std::size_t> shapes, nodes;
   for (std::size_t a = 0; a < na; ++a)
@@ -444,10 +444,10 @@ int main(int argc, char** argv) {
         const dem::Case c = case_of(s, j);
         double gv, se, ch;
         std::string status, why;
-        const bool counts = run_counts(c.output_prefix, gv, se, ch, status, why);
-        if (why != "no result") {
+        const RunState state = run_state(c.output_prefix, gv, se, ch, status, why);
+        if (state != RunState::none) {
           std::printf("%-40s done  g = %.4f  %s%s\n", j.name.c_str(), gv, status.c_str(),
-                      counts ? "" : ("  NOT COUNTED: " + why + " (delete its result to rerun)").c_str());
+                      state == RunState::counts ? "" : ("  NOT COUNTED: " + why + " (delete its result to rerun)").c_str());
           ++done;
         } else {
           std::printf("%-40s %s\n", j.name.c_str(), fs::exists(c.output_prefix + ".ckpt") ? "started" : "to do");

@@ -164,35 +164,29 @@ bool System::pair_valid(std::size_t a, int b, const PairRef& ref) const {
   return closing < skin_;
 }
 
-// Grain a's lists anew from its candidates L (b, shift, ref): the candidates listed in `rebuild`
-// (sorted) or, with rebuild = nullptr, those whose ref is not built get their sphere pairs found;
-// the others keep theirs from `old` (the same candidates in the same order) or, with old = nullptr,
-// from L itself.
-namespace {
-template <class List, class Build>
-void splice_lists(List& L, const List* old_list, const std::vector<int>* rebuild, Build&& build) {
-  const List& src = old_list ? *old_list : L;
-  // Built in scratch, then copied into L's own storage: lists keep their capacity and place, and
-  // a step walks them in memory order (reallocating each build scatters them: 20 % slower).
+// Grain a's sphere lists anew for the candidates in `which` (sorted), the others' copied as they
+// are: built in scratch, then copied into the list's own storage, so that lists keep their
+// capacity and place and a step walks them in memory order (reallocating each build scatters
+// them: 20 % slower).
+void System::rebuild_pairs(std::size_t a, const std::vector<int>& which) {
+  NeighbourList& L = lists_[a];
   static thread_local std::vector<std::pair<int, int>> ij;
   static thread_local std::vector<int> start;
   ij.clear();
   start.assign(1, 0);
   std::size_t r = 0;
   for (std::size_t k = 0; k < L.b.size(); ++k) {
-    const bool again = rebuild ? (r < rebuild->size() && (*rebuild)[r] == static_cast<int>(k)) : !L.ref[k].built;
-    if (again) {
-      build(k, ij);
-      if (rebuild) ++r;
+    if (r < which.size() && which[r] == static_cast<int>(k)) {
+      build_pair(a, L.b[k], L.shift[k], L.ref[k], ij);
+      ++r;
     } else {
-      ij.insert(ij.end(), src.ij.begin() + src.start[k], src.ij.begin() + src.start[k + 1]);
+      ij.insert(ij.end(), L.ij.begin() + L.start[k], L.ij.begin() + L.start[k + 1]);
     }
     start.push_back(static_cast<int>(ij.size()));
   }
   L.ij.assign(ij.begin(), ij.end());
   L.start.assign(start.begin(), start.end());
 }
-}  // namespace
 
 // Grain-level build: cells and candidates anew; a pair already built keeps its sphere list while
 // valid (all: every grain, sleepers too, every list from scratch).
@@ -221,30 +215,22 @@ void System::rebuild_grain_lists(bool all) {
       L.ref.clear();
       continue;
     }
-    static thread_local NeighbourList fresh, kept;
+    static thread_local NeighbourList fresh;
     find_candidates(a, fresh);
-    // Old lists matched by candidate, -1 where it has none to keep.
-    std::vector<int> from(fresh.b.size(), -1);
-    if (has_list_[a] && !all) {
-      std::size_t ko = 0;
-      for (std::size_t k = 0; k < fresh.b.size(); ++k) {
+    // A candidate that was one before keeps its sphere list while valid; the others get theirs.
+    const bool keep = has_list_[a] && !all;
+    std::size_t ko = 0;
+    for (std::size_t k = 0; k < fresh.b.size(); ++k) {
+      if (keep) {
         while (ko < L.b.size() && L.b[ko] < fresh.b[k]) ++ko;
         if (ko < L.b.size() && L.b[ko] == fresh.b[k] && L.shift[ko] == fresh.shift[k] && pair_valid(a, L.b[ko], L.ref[ko])) {
-          from[k] = static_cast<int>(ko);
+          fresh.ij.insert(fresh.ij.end(), L.ij.begin() + L.start[ko], L.ij.begin() + L.start[ko + 1]);
           fresh.ref[k] = L.ref[ko];
         }
       }
+      if (!fresh.ref[k].built) build_pair(a, fresh.b[k], fresh.shift[k], fresh.ref[k], fresh.ij);
+      fresh.start[k + 1] = static_cast<int>(fresh.ij.size());
     }
-    // Kept candidates copy their old range: lay the old list out in the fresh list's order.
-    kept.ij.clear();
-    kept.start.assign(1, 0);
-    for (std::size_t k = 0; k < fresh.b.size(); ++k) {
-      if (from[k] >= 0) kept.ij.insert(kept.ij.end(), L.ij.begin() + L.start[from[k]], L.ij.begin() + L.start[from[k] + 1]);
-      kept.start.push_back(static_cast<int>(kept.ij.size()));
-    }
-    splice_lists(fresh, &kept, nullptr, [&](std::size_t k, std::vector<std::pair<int, int>>& ij) {
-      build_pair(a, fresh.b[k], fresh.shift[k], fresh.ref[k], ij);
-    });
     L.b.assign(fresh.b.begin(), fresh.b.end());
     L.shift.assign(fresh.shift.begin(), fresh.shift.end());
     L.ref.assign(fresh.ref.begin(), fresh.ref.end());
@@ -302,14 +288,8 @@ void System::refresh_lists(bool all) {
       update_clusters(static_cast<std::size_t>(g));
     }
 #pragma omp parallel for schedule(dynamic, 8) if (par)
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
-    if (rebuilt_[g].empty()) continue;
-    const std::size_t a = static_cast<std::size_t>(g);
-    NeighbourList& L = lists_[a];
-    splice_lists(L, static_cast<const NeighbourList*>(nullptr), &rebuilt_[g], [&](std::size_t k, std::vector<std::pair<int, int>>& ij) {
-      build_pair(a, L.b[k], L.shift[k], L.ref[k], ij);
-    });
-  }
+  for (std::ptrdiff_t g = 0; g < n; ++g)
+    if (!rebuilt_[g].empty()) rebuild_pairs(static_cast<std::size_t>(g), rebuilt_[g]);
   // The spheres the new lists refer to move from now on (the others stay listed until the next
   // grain-level build: moving a few spheres too many changes nothing).
   const std::size_t ns = tmpl_.spheres.size();

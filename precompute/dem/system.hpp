@@ -97,6 +97,7 @@ class System {
   void find_candidates(std::size_t a, NeighbourList& out) const;
   void build_pair(std::size_t a, int b, const Eigen::Vector3d& shift, PairRef& ref, std::vector<std::pair<int, int>>& ij) const;
   bool pair_valid(std::size_t a, int b, const PairRef& ref) const;
+  void rebuild_pairs(std::size_t a, const std::vector<int>& which);
   void rebuild_grain_lists(bool all);
   void refresh_lists(bool all);
   void reset_derived();
