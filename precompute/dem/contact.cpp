@@ -35,95 +35,174 @@ using Eigen::Vector3d;
 
 
 template <bool kAll>
-void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, std::int64_t& n_contacts) {
+void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts) {
   const Body& A = bodies_[a];
-  const double Rb = tmpl_.bounding_radius;
-  F = Vector3d(0, 0, -liquid_.buoyant_weight);
-  T = Vector3d::Zero();
   const Vector3d wa = omega_[a];
   const NeighbourList& nl = lists_[a];
   const auto& pa = world_[a];
-  for (std::size_t k = 0; k < nl.b.size(); ++k) {
-    const std::size_t b = static_cast<std::size_t>(nl.b[k]);
-    const Body& B = bodies_[b];
-    const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
-    const auto& pb = world_[b];
-    const Vector3d& sh = nl.shift[k];  // b's image nearest a (zero with walls)
-    const Vector3d xb = B.x + sh;
-    // The sphere pairs of this grain pair that touch now. Two grains meeting on a face touch
-    // through many pairs at once: the pair's dashpots share one critical damping (each gets
-    // 1/sqrt(n) of its own), else the contact is n-fold overdamped and the explicit step
-    // oscillates (the stiffness grows only as n, the damping rate as n^(3/2)).
-    int touching[kMaxPairContacts];
-    int n_touch = 0;
-    auto overlaps = [&](int e) {
-      const auto [i, j] = nl.ij[e];
-      const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] + sh - pa[i]).squaredNorm();
-      return d2 < rr * rr && d2 != 0;
-    };
+  out.f.setZero();
+  out.t_a.setZero();
+  out.t_b.setZero();
+  out.touch = false;
+  const std::size_t b = static_cast<std::size_t>(nl.b[k]);
+  const Body& B = bodies_[b];
+  const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
+  const auto& pb = world_[b];
+  const Vector3d& sh = nl.shift[k];  // b's image nearest a (zero with walls)
+  const Vector3d xb = B.x + sh;
+  // The sphere pairs of this grain pair that touch now. Two grains meeting on a face touch
+  // through many pairs at once: the pair's dashpots share one critical damping (each gets
+  // 1/sqrt(n) of its own), else the contact is n-fold overdamped and the explicit step
+  // oscillates (the stiffness grows only as n, the damping rate as n^(3/2)).
+  int touching[kMaxPairContacts];
+  int n_touch = 0;
+  auto overlaps = [&](int e) {
+    const auto [i, j] = nl.ij[e];
+    const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] + sh - pa[i]).squaredNorm();
+    return d2 < rr * rr && d2 != 0;
+  };
+  for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
+    if (overlaps(e)) {
+      if (n_touch < kMaxPairContacts) touching[n_touch] = e;
+      ++n_touch;
+    }
+  if (n_touch == 0) return;
+  out.touch = true;
+  const double share = 1.0 / std::sqrt(static_cast<double>(n_touch));
+  auto contact = [&](int e) {
+    const auto [i, j] = nl.ij[e];
+    const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
+    const Vector3d d = pb[j] + sh - pa[i];
+    const double dist = d.norm(), delta = ri + rj - dist;
+    const Vector3d n = d / dist;
+    const Vector3d arm_a = (pa[i] - A.x) + n * (ri - 0.5 * delta);
+    const Vector3d cp = A.x + arm_a;
+    const Vector3d va = A.v + wa.cross(arm_a), vb = B.v + wb.cross(cp - xb);
+    const double vn = (vb - va).dot(n);  // > 0: separating
+    // Dashpot for the mass this contact actually moves (translation and rotation of both
+    // grains): restitution holds at every contact, and the explicit step stays stable at tip
+    // contacts that see a small fraction of the grain mass.
+    const Vector3d ca = arm_a.cross(n), cb = (cp - xb).cross(n);
+    const Matrix3d& Ia = inv_inertia_world_[a];
+    double inv_m = 1.0 / m_trans_ + ca.dot(Ia * ca);
+    if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(inv_inertia_world_[b] * cb);
+    // Contact memory: both grains of a pair read the same stored record; the lower index
+    // (or the awake one of the two) stores the update.
+    const bool a_lo = a < b;
+    std::uint64_t key = 0;
+    const Spring* stored = nullptr;
+    if (memory_) {
+      key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
+      stored = find_spring(key);
+    }
+    const double zeta = contact_damping_ratio(stored, vn);
+    const double gn = share * zeta * 2.0 * std::sqrt(kn_ / inv_m);  // dashpot, N s/m
+    const double f_kv = kn_ * delta - gn * vn;
+    const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
+    const Vector3d arm_b = cp - xb;
+    out.f -= f * n;
+    out.t_a -= arm_a.cross(f * n);
+    out.t_b += arm_b.cross(f * n);
+    Vector3d xi = Vector3d::Zero();
+    if (case_.friction > 0) {
+      if (stored) xi = a_lo ? stored->xi : Vector3d(-stored->xi);
+      xi -= xi.dot(n) * n;  // keep it in the current tangent plane
+      const Vector3d vrel = vb - va, vt = vrel - vrel.dot(n) * n;
+      // On a: dragged along by b.
+      const Vector3d ft = coulomb_spring(xi, vt, kt_, 0.5 * gn, case_.friction, f, dt_, !kAll);
+      out.f += ft;
+      out.t_a += arm_a.cross(ft);
+      out.t_b -= arm_b.cross(ft);
+    }
+    if (case_.rolling_friction > 0) {
+      const Vector3d tr = rolling_torque(wa - wb, ri * rj / (ri + rj), std::max(0.0, f));
+      out.t_a += tr;
+      out.t_b -= tr;
+    }
+    if (memory_ && !kAll && (a_lo || B.asleep)) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), zeta});
+    max_ovl = std::max(max_ovl, delta / std::min(ri, rj));
+    ++n_contacts;
+    // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
+    if (!kAll && B.asleep && (case_.friction > 0 ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
+      std::atomic_ref<std::uint8_t>(wake_flag_[b]).store(1, std::memory_order_relaxed);
+  };
+  if (n_touch <= kMaxPairContacts)
+    for (int q = 0; q < n_touch; ++q) contact(touching[q]);
+  else  // more touching pairs than the buffer holds: test them again
     for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
-      if (overlaps(e)) {
-        if (n_touch < kMaxPairContacts) touching[n_touch] = e;
-        ++n_touch;
-      }
-    if (n_touch == 0) continue;
-    const double share = 1.0 / std::sqrt(static_cast<double>(n_touch));
-    auto contact = [&](int e) {
-      const auto [i, j] = nl.ij[e];
-      const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
-      const Vector3d d = pb[j] + sh - pa[i];
-      const double dist = d.norm(), delta = ri + rj - dist;
-      const Vector3d n = d / dist;
-      const Vector3d arm_a = (pa[i] - A.x) + n * (ri - 0.5 * delta);
-      const Vector3d cp = A.x + arm_a;
-      const Vector3d va = A.v + wa.cross(arm_a), vb = B.v + wb.cross(cp - xb);
-      const double vn = (vb - va).dot(n);  // > 0: separating
-      // Dashpot for the mass this contact actually moves (translation and rotation of both
-      // grains): restitution holds at every contact, and the explicit step stays stable at tip
-      // contacts that see a small fraction of the grain mass.
-      const Vector3d ca = arm_a.cross(n), cb = (cp - xb).cross(n);
-      const Matrix3d& Ia = inv_inertia_world_[a];
-      double inv_m = 1.0 / m_trans_ + ca.dot(Ia * ca);
-      if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(inv_inertia_world_[b] * cb);
-      // Contact memory: both grains of a pair read the same stored record; the lower index
-      // (or the awake one of the two) stores the update.
-      const bool a_lo = a < b;
-      std::uint64_t key = 0;
-      const Spring* stored = nullptr;
-      if (memory_) {
-        key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
-        stored = find_spring(key);
-      }
-      const double zeta = contact_damping_ratio(stored, vn);
-      const double gn = share * zeta * 2.0 * std::sqrt(kn_ / inv_m);  // dashpot, N s/m
-      const double f_kv = kn_ * delta - gn * vn;
-      const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
-      F -= f * n;
-      T -= arm_a.cross(f * n);
-      Vector3d xi = Vector3d::Zero();
-      if (case_.friction > 0) {
-        if (stored) xi = a_lo ? stored->xi : Vector3d(-stored->xi);
-        xi -= xi.dot(n) * n;  // keep it in the current tangent plane
-        const Vector3d vrel = vb - va, vt = vrel - vrel.dot(n) * n;
-        // On a: dragged along by b.
-        const Vector3d ft = coulomb_spring(xi, vt, kt_, 0.5 * gn, case_.friction, f, dt_, !kAll);
-        F += ft;
-        T += arm_a.cross(ft);
-      }
-      if (case_.rolling_friction > 0) T += rolling_torque(wa - wb, ri * rj / (ri + rj), std::max(0.0, f));
-      if (memory_ && !kAll && (a_lo || B.asleep)) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), zeta});
-      max_ovl = std::max(max_ovl, delta / std::min(ri, rj));
-      ++n_contacts;
-      // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
-      if (!kAll && B.asleep && (case_.friction > 0 ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
-        std::atomic_ref<std::uint8_t>(wake_flag_[b]).store(1, std::memory_order_relaxed);
-    };
-    if (n_touch <= kMaxPairContacts)
-      for (int q = 0; q < n_touch; ++q) contact(touching[q]);
-    else  // more touching pairs than the buffer holds: test them again
-      for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
-        if (overlaps(e)) contact(e);
+      if (overlaps(e)) contact(e);
+}
+
+template <bool kAll>
+void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, std::int64_t& n_contacts) {
+  F = Vector3d(0, 0, -liquid_.buoyant_weight);
+  T = Vector3d::Zero();
+  PairForce pf;
+  for (std::size_t k = 0; k < lists_[a].b.size(); ++k) {
+    pair_force<kAll>(a, k, pf, max_ovl, n_contacts);
+    if (!pf.touch) continue;
+    F += pf.f;
+    T += pf.t_a;
   }
+  wall_forces<kAll>(a, F, T, max_ovl);
+}
+
+// Each touching pair is evaluated once, by the grain that stores its contact memory (the lower
+// index, or the awake one beside a sleeper); its partner takes the reaction. Each grain then sums
+// its pairs in its own list's order, whatever the threads: the sums do not depend on them.
+template <bool kAll>
+void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_out, double& max_ovl, std::int64_t& n_contacts) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
+  pair_out_.resize(bodies_.size());
+  auto moves = [&](std::size_t a) { return kAll || !bodies_[a].asleep; };
+  auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || (!kAll && bodies_[b].asleep); };
+#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
+  for (std::ptrdiff_t g = 0; g < n; ++g) {
+    const std::size_t a = static_cast<std::size_t>(g);
+    if (!moves(a)) continue;
+    const NeighbourList& nl = lists_[a];
+    pair_out_[a].resize(nl.b.size());
+    for (std::size_t k = 0; k < nl.b.size(); ++k) {
+      if (evaluates(a, static_cast<std::size_t>(nl.b[k]))) pair_force<kAll>(a, k, pair_out_[a][k], max_ovl, n_contacts);
+      else pair_out_[a][k].touch = false;
+    }
+  }
+#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) if (par_)
+  for (std::ptrdiff_t g = 0; g < n; ++g) {
+    const std::size_t a = static_cast<std::size_t>(g);
+    if (!moves(a)) continue;
+    Vector3d& F = F_out[a];
+    Vector3d& T = T_out[a];
+    F = Vector3d(0, 0, -liquid_.buoyant_weight);
+    T = Vector3d::Zero();
+    const NeighbourList& nl = lists_[a];
+    for (std::size_t k = 0; k < nl.b.size(); ++k) {
+      const std::size_t b = static_cast<std::size_t>(nl.b[k]);
+      if (evaluates(a, b)) {
+        if (!pair_out_[a][k].touch) continue;
+        F += pair_out_[a][k].f;
+        T += pair_out_[a][k].t_a;
+        continue;
+      }
+      // The partner evaluated it, if a is among its candidates (otherwise, both lists being
+      // valid, nothing of the pair touches).
+      const auto& lb = lists_[b].b;
+      const auto it = std::lower_bound(lb.begin(), lb.end(), static_cast<int>(a));
+      if (it == lb.end() || *it != static_cast<int>(a)) continue;
+      const PairForce& pf = pair_out_[b][static_cast<std::size_t>(it - lb.begin())];
+      if (!pf.touch) continue;
+      F -= pf.f;
+      T += pf.t_b;
+    }
+    wall_forces<kAll>(a, F, T, max_ovl);
+  }
+}
+
+template <bool kAll>
+void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl) {
+  const Body& A = bodies_[a];
+  const Vector3d wa = omega_[a];
+  const double Rb = tmpl_.bounding_radius;
   // Semirigid walls x = 0, Lx, y = 0, Ly and the floor z = 0, on the contact spheres; a stiff
   // penalty on the centre keeps it inside (the paper's walls let grains protrude, not escape).
   const auto& L = case_.domain_m;
@@ -131,78 +210,79 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
   const double inf = std::numeric_limits<double>::infinity();
   const bool near_wall = A.x.z() < Rb || (!periodic_ && (A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb));
   if (near_wall) {
-    // This step's cluster centres (the cached ones date from the last list build).
-    Vector3d ca_now[kMaxWallClusters];
-    const std::size_t n_cl = tmpl_.clusters.size();
-    std::vector<Vector3d> ca_heap;
-    Vector3d* ca = ca_now;
-    if (n_cl > kMaxWallClusters) {
-      ca_heap.resize(n_cl);
-      ca = ca_heap.data();
-    }
-    for (std::size_t kc = 0; kc < n_cl; ++kc) ca[kc] = A.x + rot_[a] * tmpl_.clusters[kc].centre;
     static const Vector3d normals[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
                                         Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
-    // Each wall's touching spheres share one critical damping, as between grains (above).
+    const Matrix3d& R = rot_[a];
+    // Only the floor within reach (periodic, or far from the side walls): a sphere's height alone
+    // decides, and only those within reach of it are moved (wall spheres need not be active).
+    const bool floor_only = periodic_ || !(A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb);
+    // The touching spheres first: each wall's share of the critical damping, as between grains
+    // (above), needs their count.
+    struct Hit {
+      int k, w;
+      double delta;
+      Vector3d p;
+    };
+    thread_local std::vector<Hit> hits;
+    hits.clear();
     int n_wall[5] = {0, 0, 0, 0, 0};
-    double share[5];
-    for (int pass = 0; pass < 2; ++pass) {
-      for (std::size_t kc = 0; kc < n_cl; ++kc) {
-        const auto& cl = tmpl_.clusters[kc];
-        const Vector3d& cc = ca[kc];
-        if (cc.z() > cl.radius && (periodic_ || (cc.x() > cl.radius && cc.x() < L[0] - cl.radius && cc.y() > cl.radius &&
-                                                  cc.y() < L[1] - cl.radius)))
+    for (const auto& cl : tmpl_.clusters) {
+      if (floor_only) {
+        if (A.x.z() + R.row(2).dot(cl.centre) > cl.radius) continue;
+      } else {
+        const Vector3d cc = A.x + R * cl.centre;
+        if (cc.z() > cl.radius && cc.x() > cl.radius && cc.x() < L[0] - cl.radius && cc.y() > cl.radius && cc.y() < L[1] - cl.radius)
           continue;
-        for (int k = cl.begin; k < cl.end; ++k) {
-          const double r = tmpl_.spheres[k].radius;
-          const Vector3d p = A.x + rot_[a] * tmpl_.spheres[k].pos;  // wall spheres need not be active
-          const double gaps[5] = {periodic_ ? inf : p.x(), periodic_ ? inf : L[0] - p.x(), periodic_ ? inf : p.y(),
-                                  periodic_ ? inf : L[1] - p.y(), p.z()};
-          for (int w = 0; w < 5; ++w) {
-            const double delta = r - gaps[w];
-            if (delta <= 0) continue;
-            if (pass == 0) {
-              ++n_wall[w];
-              continue;
-            }
-            const Vector3d arm = p - normals[w] * (r - 0.5 * delta) - A.x;
-            const Vector3d vc = A.v + wa.cross(arm);
-            const double vn = vc.dot(normals[w]);  // > 0: leaving the wall
-            const Vector3d cw = arm.cross(normals[w]);
-            const double inv_m = 1.0 / m_trans_ + cw.dot(inv_inertia_world_[a] * cw);
-            std::uint64_t key = 0;
-            const Spring* stored = nullptr;
-            if (memory_) {
-              key = spring_key(a, kWallBase + w, k, 0);
-              stored = find_spring(key);
-            }
-            const double zeta = contact_damping_ratio(stored, vn);
-            const double gn = share[w] * zeta * 2.0 * std::sqrt(kw_ / inv_m);  // dashpot, N s/m
-            const double f_kv = kw_ * delta - gn * vn;
-            const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
-            F += f * normals[w];
-            T += arm.cross(f * normals[w]);
-            Vector3d xi = Vector3d::Zero();
-            if (case_.wall_friction > 0) {
-              // As between grains, the wall standing still: the grain's contact point slides.
-              const Vector3d& nw = normals[w];
-              if (stored) xi = stored->xi - stored->xi.dot(nw) * nw;
-              const Vector3d vt = -(vc - vn * nw);  // the wall relative to the grain
-              const double ktw = case_.tangential_stiffness_ratio * kw_;
-              const Vector3d ft = coulomb_spring(xi, vt, ktw, 0.5 * gn, case_.wall_friction, f, dt_, !kAll);
-              F += ft;
-              T += arm.cross(ft);
-            }
-            if (case_.rolling_friction > 0) T += rolling_torque(wa, r, std::max(0.0, f));
-            if (memory_ && !kAll) springs_out_[a].push_back({key, xi, zeta});
-            max_ovl = std::max(max_ovl, delta / r);
+      }
+      for (int k = cl.begin; k < cl.end; ++k) {
+        const double r = tmpl_.spheres[k].radius;
+        // A cheap bound on the height; the overlap itself from the sphere's position, below.
+        if (floor_only && A.x.z() + R.row(2).dot(tmpl_.spheres[k].pos) > r * (1 + 1e-9)) continue;
+        const Vector3d p = A.x + R * tmpl_.spheres[k].pos;
+        const double gaps[5] = {periodic_ ? inf : p.x(), periodic_ ? inf : L[0] - p.x(), periodic_ ? inf : p.y(),
+                                periodic_ ? inf : L[1] - p.y(), p.z()};
+        for (int w = 0; w < 5; ++w)
+          if (r - gaps[w] > 0) {
+            hits.push_back({k, w, r - gaps[w], p});
+            ++n_wall[w];
           }
-        }
       }
-      if (pass == 0) {
-        if (n_wall[0] + n_wall[1] + n_wall[2] + n_wall[3] + n_wall[4] == 0) break;
-        for (int w = 0; w < 5; ++w) share[w] = n_wall[w] > 0 ? 1.0 / std::sqrt(static_cast<double>(n_wall[w])) : 0.0;
+    }
+    for (const Hit& h : hits) {
+      const int k = h.k, w = h.w;
+      const double r = tmpl_.spheres[k].radius, delta = h.delta;
+      const double share = 1.0 / std::sqrt(static_cast<double>(n_wall[w]));
+      const Vector3d arm = h.p - normals[w] * (r - 0.5 * delta) - A.x;
+      const Vector3d vc = A.v + wa.cross(arm);
+      const double vn = vc.dot(normals[w]);  // > 0: leaving the wall
+      const Vector3d cw = arm.cross(normals[w]);
+      const double inv_m = 1.0 / m_trans_ + cw.dot(inv_inertia_world_[a] * cw);
+      std::uint64_t key = 0;
+      const Spring* stored = nullptr;
+      if (memory_) {
+        key = spring_key(a, kWallBase + w, k, 0);
+        stored = find_spring(key);
       }
+      const double zeta = contact_damping_ratio(stored, vn);
+      const double gn = share * zeta * 2.0 * std::sqrt(kw_ / inv_m);  // dashpot, N s/m
+      const double f_kv = kw_ * delta - gn * vn;
+      const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
+      F += f * normals[w];
+      T += arm.cross(f * normals[w]);
+      Vector3d xi = Vector3d::Zero();
+      if (case_.wall_friction > 0) {
+        // As between grains, the wall standing still: the grain's contact point slides.
+        const Vector3d& nw = normals[w];
+        if (stored) xi = stored->xi - stored->xi.dot(nw) * nw;
+        const Vector3d vt = -(vc - vn * nw);  // the wall relative to the grain
+        const double ktw = case_.tangential_stiffness_ratio * kw_;
+        const Vector3d ft = coulomb_spring(xi, vt, ktw, 0.5 * gn, case_.wall_friction, f, dt_, !kAll);
+        F += ft;
+        T += arm.cross(ft);
+      }
+      if (case_.rolling_friction > 0) T += rolling_torque(wa, r, std::max(0.0, f));
+      if (memory_ && !kAll) springs_out_[a].push_back({key, xi, zeta});
+      max_ovl = std::max(max_ovl, delta / r);
     }
     const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * m_trans_);
     const double cg[5] = {periodic_ ? inf : A.x.x(), periodic_ ? inf : L[0] - A.x.x(), periodic_ ? inf : A.x.y(),
@@ -215,7 +295,8 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
 }
 
 template void System::forces_on<true>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&);
-template void System::forces_on<false>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&);
+template void System::step_forces<true>(std::vector<Vector3d>&, std::vector<Vector3d>&, double&, std::int64_t&);
+template void System::step_forces<false>(std::vector<Vector3d>&, std::vector<Vector3d>&, double&, std::int64_t&);
 
 
 const System::Spring* System::find_spring(std::uint64_t key) const {

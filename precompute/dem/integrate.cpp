@@ -29,9 +29,7 @@ void System::step() {
   refresh_lists(false);
   double max_ovl = stats_.max_overlap_frac;
   std::int64_t contacts = 0;
-#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : contacts) if (par_)
-  for (std::ptrdiff_t g = 0; g < n; ++g)
-    if (!bodies_[g].asleep) forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts);
+  step_forces<false>(force_, torque_, max_ovl, contacts);
   stats_.max_overlap_frac = max_ovl;
   stats_.contact_evals += contacts;
   if (memory_) merge_springs();

@@ -173,16 +173,16 @@ bool System::at_rest() const {
   return ke / bodies_.size() < 1e-9 * mass_ * case_.gravity_m_s2 * case_.d_env_m && stats_.steps > 100;
 }
 
-std::vector<Vector3d> System::unbalanced_forces() {
+std::vector<Vector3d> System::unbalanced_forces(std::vector<Vector3d>* torques, bool each_pair_once) {
   for (std::size_t g = 0; g < bodies_.size(); ++g) update_world(g);
   refresh_lists(true);
-  std::vector<Vector3d> out(bodies_.size());
+  std::vector<Vector3d> out(bodies_.size()), T(bodies_.size());
   double ovl = 0;
   std::int64_t nc = 0;
-  for (std::size_t g = 0; g < bodies_.size(); ++g) {
-    Vector3d T;
-    forces_on<true>(g, out[g], T, ovl, nc);
-  }
+  if (each_pair_once) step_forces<true>(out, T, ovl, nc);
+  else
+    for (std::size_t g = 0; g < bodies_.size(); ++g) forces_on<true>(g, out[g], T[g], ovl, nc);
+  if (torques) *torques = std::move(T);
   return out;
 }
 

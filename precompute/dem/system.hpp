@@ -51,8 +51,11 @@ class System {
   bool at_rest() const;
 
   // Resultant force on each grain from all its contacts plus gravity, with every grain treated as
-  // awake (used for the final equilibrium check and by tests). Units N.
-  std::vector<Eigen::Vector3d> unbalanced_forces();
+  // awake (used for the final equilibrium check and by tests). Units N. torques: also the
+  // resultant torques, N m. each_pair_once: each touching pair evaluated once and its reaction
+  // given to the partner, as a step does; false: each grain sums its own side of every pair (the
+  // two must agree to rounding: tests compare them).
+  std::vector<Eigen::Vector3d> unbalanced_forces(std::vector<Eigen::Vector3d>* torques = nullptr, bool each_pair_once = true);
 
   const Case& config() const { return case_; }
   const GrainTemplate& grain() const { return tmpl_; }
@@ -101,9 +104,26 @@ class System {
   void rebuild_grain_lists(bool all);
   void refresh_lists(bool all);
   void reset_derived();
+  // The contact forces of one candidate pair, seen from grain a: the force on a, the torques on
+  // a (about its centre) and on the partner (about its image's centre). touch: a sphere pair
+  // touches.
+  struct PairForce {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), t_a = Eigen::Vector3d::Zero(), t_b = Eigen::Vector3d::Zero();
+    bool touch = false;
+  };
+  // kAll: evaluate only (equilibrium checks); otherwise advance and store the contact memory.
+  template <bool kAll>
+  void pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts);
+  template <bool kAll>
+  void wall_forces(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl);
+  // Every contact force on grain a, each pair from a's side (the equilibrium checks).
   template <bool kAll>
   void forces_on(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl,
                  std::int64_t& n_contacts);
+  // Every grain's force and torque, each touching pair evaluated once. kAll: every grain, evaluate
+  // only (equilibrium checks); otherwise the awake ones, advancing the contact memory (a step).
+  template <bool kAll>
+  void step_forces(std::vector<Eigen::Vector3d>& F, std::vector<Eigen::Vector3d>& T, double& max_ovl, std::int64_t& n_contacts);
   Eigen::Vector3d omega(const Body& b) const;
   // Damping ratio of a contact that began at normal approach speed vn_approach (lubrication:
   // the wet restitution of that impact; otherwise the case's restitution).
@@ -140,6 +160,7 @@ class System {
   std::vector<std::uint8_t> active_flag_;
   std::vector<std::uint8_t> wake_flag_;
   std::vector<Eigen::Vector3d> force_, torque_;
+  std::vector<std::vector<PairForce>> pair_out_;  // scratch: per grain and candidate, step_forces' pairs
   // Two levels of lists. Per grain, its candidate neighbours: grains whose centres were within
   // 2 bounding radii + skin at the last grain-level build (x_ref_), valid while no centre has
   // moved skin/2 relative to the mean. Per candidate pair, its sphere pairs closer than
@@ -171,7 +192,6 @@ class System {
   double skin_ = 0;
   static constexpr std::int64_t kParallelSpheres = 2048;  // awake spheres that pay for threads
   static constexpr int kMaxPairContacts = 256;             // touching sphere pairs buffered per grain pair
-  static constexpr std::size_t kMaxWallClusters = 128;     // cluster centres on the stack in a wall test
   bool par_ = true;
   bool move_every_sphere_ = false;
   // Cell list of grain centres (cell = 2 bounding radii + skin; periodic: the box width over a

@@ -378,6 +378,32 @@ TEST(ActiveSpheresTest, PairListRebuildsChangeNothingInAFrictionalPeriodicBed) {
   expect_skin_changes_nothing(c, 9000);
 }
 
+// A step evaluates each touching pair once and gives the partner the reaction (force and the
+// torque about its own centre, through its periodic image); summing each grain's own side of
+// every pair must give the same forces and torques to rounding, in a frictional periodic bed.
+TEST(ActiveSpheresTest, EachPairOnceEqualsBothSides) {
+  Case c = small_dendrite_case();
+  c.friction = 0.3;
+  c.wall_friction = 0.3;
+  c.rolling_friction = 0.05;
+  c.lateral = "periodic";
+  c.sleep = false;
+  System s(c, make_template(c));
+  s.initialise();
+  for (int k = 0; k < 9000; ++k) s.step();
+  std::vector<Vector3d> T_once, T_both;
+  const auto F_once = s.unbalanced_forces(&T_once, true);
+  const auto F_both = s.unbalanced_forces(&T_both, false);
+  const double W = s.buoyant_weight(), d = c.d_env_m;
+  int loaded = 0;
+  for (std::size_t g = 0; g < F_once.size(); ++g) {
+    EXPECT_LT((F_once[g] - F_both[g]).norm(), 1e-9 * W) << "grain " << g;
+    EXPECT_LT((T_once[g] - T_both[g]).norm(), 1e-9 * W * d) << "grain " << g;
+    loaded += (F_both[g] - Vector3d(0, 0, -W)).norm() > 0.1 * W && T_both[g].norm() > 1e-3 * W * d;
+  }
+  EXPECT_GE(loaded, 10);  // the bed has formed: most grains carry contacts with torques
+}
+
 TEST(SleepTest, RestingGrainSleepsAndWakesWhenHit) {
   test::SphereOnSleeper scene(0.0, 2e-3);
   System& s = scene.s;
