@@ -35,21 +35,13 @@ using Eigen::Vector3d;
 
 
 template <bool kAll>
-void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts) {
-  const Body& A = bodies_[a];
-  const Vector3d wa = omega_[a];
+[[gnu::always_inline]] inline void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts) {
   const NeighbourList& nl = lists_[a];
   const auto& pa = world_[a];
-  out.f.setZero();
-  out.t_a.setZero();
-  out.t_b.setZero();
-  out.touch = false;
   const std::size_t b = static_cast<std::size_t>(nl.b[k]);
-  const Body& B = bodies_[b];
-  const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
   const auto& pb = world_[b];
   const Vector3d& sh = nl.shift[k];  // b's image nearest a (zero with walls)
-  const Vector3d xb = B.x + sh;
+  out.touch = false;
   // The sphere pairs of this grain pair that touch now. Two grains meeting on a face touch
   // through many pairs at once: the pair's dashpots share one critical damping (each gets
   // 1/sqrt(n) of its own), else the contact is n-fold overdamped and the explicit step
@@ -68,6 +60,14 @@ void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& ma
     }
   if (n_touch == 0) return;
   out.touch = true;
+  out.f.setZero();
+  out.t_a.setZero();
+  out.t_b.setZero();
+  const Body& A = bodies_[a];
+  const Body& B = bodies_[b];
+  const Vector3d wa = omega_[a];
+  const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
+  const Vector3d xb = B.x + sh;
   const double share = 1.0 / std::sqrt(static_cast<double>(n_touch));
   auto contact = [&](int e) {
     const auto [i, j] = nl.ij[e];
@@ -295,6 +295,7 @@ void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ov
 }
 
 template void System::forces_on<true>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&);
+template void System::forces_on<false>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&);
 template void System::step_forces<true>(std::vector<Vector3d>&, std::vector<Vector3d>&, double&, std::int64_t&);
 template void System::step_forces<false>(std::vector<Vector3d>&, std::vector<Vector3d>&, double&, std::int64_t&);
 

@@ -29,7 +29,14 @@ void System::step() {
   refresh_lists(false);
   double max_ovl = stats_.max_overlap_frac;
   std::int64_t contacts = 0;
-  step_forces<false>(force_, torque_, max_ovl, contacts);
+  if (point_grain_) {
+    // One sphere a grain: a pair is one distance, cheaper evaluated from both sides than shared.
+#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : contacts) if (par_)
+    for (std::ptrdiff_t g = 0; g < n; ++g)
+      if (!bodies_[g].asleep) forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts);
+  } else {
+    step_forces<false>(force_, torque_, max_ovl, contacts);
+  }
   stats_.max_overlap_frac = max_ovl;
   stats_.contact_evals += contacts;
   if (memory_) merge_springs();

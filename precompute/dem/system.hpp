@@ -116,7 +116,7 @@ class System {
   void pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts);
   template <bool kAll>
   void wall_forces(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl);
-  // Every contact force on grain a, each pair from a's side (the equilibrium checks).
+  // Every contact force on grain a, each pair from a's side (point grains' steps; a check).
   template <bool kAll>
   void forces_on(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl,
                  std::int64_t& n_contacts);
