@@ -12,8 +12,9 @@ dendrites) and the calibrated model's runs of the experiments (docs/validation/e
 g_vs_chi_by_st.png: g against chi at each St node, dendritic and globular families (spheres at
 chi = 1 in both), with Eq. (11) of the paper, a correlation of its low-St DEM.
 Runs count as in gp_sweep's table: at rest, or at the time limit with at most 5 % awake or on
-a plateau of g (drift over the last fifth within the run's standard error). St < 1 is shaded:
-there the runs made with sleeping grains are biased low (docs/validation.md section 13).
+a plateau of g (drift over the last fifth within the run's standard error). Where runs below
+St = 10 were made with sleeping grains (the sweeps before 2026-12-17, runs/tables_bulk_sleeping),
+that St range is shaded: they are biased low there (docs/validation.md section 13).
 Needs Debian's python3-matplotlib (call /usr/bin/python3).
 """
 import collections
@@ -38,6 +39,7 @@ suffix = sys.argv[3] if len(sys.argv) > 3 else ""
 
 nodes = collections.defaultdict(list)  # (shape, st) -> [(g, se)]
 chi_of = {}
+slept_below_10 = []  # St of counted runs below St = 10 made with sleeping grains
 for path in sorted(glob.glob(os.path.join(runs, "*.result.json"))):
     m = re.match(r"(.+)_st[^_]+_s(\d+)\.result\.json$", os.path.basename(path))
     if not m:
@@ -48,6 +50,8 @@ for path in sorted(glob.glob(os.path.join(runs, "*.result.json"))):
     shape = m.group(1)
     st = r["groups"]["stokes_number"]
     nodes[(shape, round(math.log10(st), 6))].append((r["g_omega"], r["g_omega_bootstrap_se"]))
+    if st < 10 * (1 - 1e-6) and str(r.get("inputs", {}).get("sleep", "true")).lower() not in ("false", "0", "no", "off"):
+        slept_below_10.append(st)
     chi_of[shape] = r["chi"]
 
 
@@ -82,8 +86,10 @@ for shape, colour in (("sphere", "tab:red"), ("dendrite45", "tab:orange")):
     ax.errorbar([float(r["st"]) for r in e], [float(r["g_exp"]) for r in e], yerr=[float(r["g_exp_err"]) for r in e],
                 fmt="*", color=colour, ms=12, capsize=3, label=f"{shape}: experiment (paper, Sec. V B)")
 ax.set_xscale("log")
-# Runs with sleeping grains at St < 1 pack looser than without (docs/validation.md section 13).
-ax.axvspan(ax.get_xlim()[0], 1.0, color="0.85", alpha=0.5, zorder=0, label="St < 1: sleeping biases g low (validation.md §13)")
+# Runs with sleeping grains below St = 10 pack looser than without (docs/validation.md section 13).
+if slept_below_10:
+    ax.axvspan(ax.get_xlim()[0], max(slept_below_10) * 1.2, color="0.85", alpha=0.5, zorder=0,
+               label="runs with sleeping grains: biased low (validation.md §13)")
 ax.set_xlabel("St (Eq. 9)")
 ax.set_ylabel("g (Voronoi, in Omega)")
 ax.set_title(f"Packing fraction against Stokes number: table sweep, {runs} (finished nodes)")
