@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,13 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include "git_version.h"
 #include "keyvalue.hpp"
@@ -384,6 +392,32 @@ void make_partial_table(const Sweep& s, const std::vector<Job>& jobs, const std:
   make_table(sub, kept, command);
 }
 
+// Several processes may share one sweep (one per core, or one started later beside a running
+// one): each takes a job under an exclusive lock on its <prefix>.lock file, which the kernel
+// drops when the process ends, however it ends (kill -9 included), so no lock outlives its run.
+class JobLock {
+ public:
+  explicit JobLock(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(path + ": cannot open the job's lock file: " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      ::close(fd_);
+      fd_ = -1;
+      if (err != EWOULDBLOCK) throw std::runtime_error(path + ": cannot lock the job: " + std::strerror(err));
+    }
+  }
+  ~JobLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock; the empty file stays
+  }
+  JobLock(const JobLock&) = delete;
+  JobLock& operator=(const JobLock&) = delete;
+  bool held() const { return fd_ >= 0; }
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -462,10 +496,23 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < jobs.size(); ++k) {
         if (static_cast<int>(k % size) != rank) continue;
         const dem::Case c = case_of(s, jobs[k]);
-        std::fprintf(stderr, "[rank %d] job %zu/%zu %s\n", rank, k + 1, jobs.size(), jobs[k].name.c_str());
         try {
+          const std::string result = c.output_prefix + ".result.json";
+          bool done_before = fs::exists(result);
+          std::optional<JobLock> lock;  // a finished job is only read: no lock
+          if (!done_before) {
+            lock.emplace(c.output_prefix + ".lock");
+            if (!lock->held()) {
+              std::fprintf(stderr, "[rank %d] job %zu/%zu %s: running in another process, skipped\n", rank, k + 1, jobs.size(),
+                           jobs[k].name.c_str());
+              continue;
+            }
+            done_before = fs::exists(result);  // finished by another process meanwhile
+          }
+          if (!done_before) std::fprintf(stderr, "[rank %d] job %zu/%zu %s\n", rank, k + 1, jobs.size(), jobs[k].name.c_str());
           const auto r = dem::run_case(c, true);
-          std::fprintf(stderr, "[rank %d] %s: %s g = %.4f\n", rank, jobs[k].name.c_str(), r.status.c_str(), r.omega.g);
+          std::fprintf(stderr, done_before ? "[rank %d] %s: done before (%s, g = %.4f)\n" : "[rank %d] %s: %s g = %.4f\n", rank,
+                       jobs[k].name.c_str(), r.status.c_str(), r.omega.g);
         } catch (const std::exception& e) {
           std::fprintf(stderr, "[rank %d] %s: FAILED: %s\n", rank, jobs[k].name.c_str(), e.what());
           ++failed;

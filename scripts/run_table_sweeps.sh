@@ -1,10 +1,10 @@
 #!/bin/sh
-# Runs the two table sweeps to the end on two cores, one process per family, node by node from
-# the cheapest (St = 1, 0.1, 0.01, then 1e-3; the St >= 10 nodes are done), resuming whatever a
-# killed run left (checkpoints), and writes both tables at the end (gp_sweep does when a sweep
-# is complete). The globular process runs the spheres, shared by both families; the dendritic
-# one runs only its dendrites, so the two never take the same job.
-#   scripts/run_table_sweeps.sh [BUILD_DIR]      (default build; logs in runs/tables_bulk/*.log)
+# Runs the two table sweeps to the end on two cores: two processes, each going node by node from
+# the cheapest (St = 1, 0.1, 0.01, then 1e-3; the St >= 10 nodes are done) through both families,
+# sharing the jobs through gp_sweep's per-job locks (each job computed once, the spheres shared by
+# both families included), resuming whatever a killed run left (checkpoints). gp_sweep writes each
+# table when its sweep is complete.
+#   scripts/run_table_sweeps.sh [BUILD_DIR]      (default build; logs runs/tables_bulk/worker*.log)
 # Then: scripts/finish_tables.sh (reports, checksums, pictures).
 set -eu
 cd "$(dirname "$0")/.."
@@ -13,21 +13,17 @@ B=${1:-build}/precompute/gp_sweep
 # A copy, so that rebuilding the tree does not change the binary under a running sweep.
 bin=$(mktemp /tmp/gp_sweep.XXXXXX)
 cp "$B" "$bin"
-nodes="st1e0 st1e-1 st1e-2 st1e-3 st1e1 st1e2 st1e3 st1e4 st1e5 st3e5"
-(
-  for n in $nodes; do
+chmod 755 "$bin"
+worker() {
+  for n in st1e0 st1e-1 st1e-2 st1e-3 st1e1 st1e2 st1e3 st1e4 st1e5 st3e5; do
     OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_globular.sweep --only "_${n}_" || true
+    OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_dendritic.sweep --only "_${n}_" || true
   done
-) > runs/tables_bulk/globular.log 2>&1 &
-(
-  for n in $nodes; do
-    set --
-    for t in 40 45 50 60 75 90; do set -- "$@" --only "dendrite${t}_${n}_"; done
-    OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_dendritic.sweep "$@" || true
-  done
-) > runs/tables_bulk/dendritic.log 2>&1 &
+  # Whole sweeps once more: each writes its table if complete.
+  OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_globular.sweep || true
+  OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_dendritic.sweep || true
+}
+worker > runs/tables_bulk/worker1.log 2>&1 &
+worker > runs/tables_bulk/worker2.log 2>&1 &
 wait
-# Both complete: one more pass writes each table (a no-op run when every job is done).
-OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_globular.sweep >> runs/tables_bulk/globular.log 2>&1 || true
-OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_dendritic.sweep >> runs/tables_bulk/dendritic.log 2>&1 || true
 rm -f "$bin"

@@ -100,4 +100,8 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
   add_test(NAME regression.kill9_resume
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/kill9.sh $<TARGET_FILE:gp_dem> $<TARGET_FILE:gp_sweep> ${CMAKE_CURRENT_BINARY_DIR}/kill9)
   set_tests_properties(regression.kill9_resume PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 1)
+  # Two processes on one sweep share its jobs through the per-job locks, each job computed once.
+  add_test(NAME regression.sweep_shared
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shared.sh $<TARGET_FILE:gp_sweep> ${CMAKE_CURRENT_BINARY_DIR}/sweep_shared)
+  set_tests_properties(regression.sweep_shared PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 2)
 endif()
