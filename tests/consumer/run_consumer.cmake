@@ -20,7 +20,8 @@ endif()
 # The installed Python package imports from the prefix and finds the library (RPATH).
 if(EXISTS ${prefix}/lib/python3/dist-packages/grainpack AND EXISTS /usr/bin/python3)
   set(ENV{PYTHONPATH} ${prefix}/lib/python3/dist-packages)
-  run(/usr/bin/python3 -c "import grainpack; t = grainpack.Table.builtin(); assert abs(t.packing_fraction(1.0, 0.01) - 0.616) < 1e-12")
+  # The default is Eq. (11) (family "any") until the dendritic DEM table is built in, then that table.
+  run(/usr/bin/python3 -c "import grainpack; t = grainpack.Table.builtin(); g = t.packing_fraction(1.0, 0.01); assert (t.family == 'any' and abs(g - 0.616) < 1e-12) or (t.family == 'dendritic' and 0.5 < g < 0.65), (t.family, g)")
   unset(ENV{PYTHONPATH})
 endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}

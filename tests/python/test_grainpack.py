@@ -160,7 +160,8 @@ def test_family_is_read_and_checked(tmp_path):
     assert e.value.status == -9 and "family globular, not dendritic" in str(e.value)
     with pytest.raises(ValueError):
         grainpack.Table(str(path), family="hexapod")
-    assert grainpack.Table.builtin().family == "any"
+    # The default: Eq. (11) (family "any") until the dendritic DEM table is built in, then that table.
+    assert grainpack.Table.builtin().family in ("any", "dendritic")
     # A family's built-in DEM table is there, or its absence is an error that says so.
     for fam in ("dendritic", "globular"):
         try:

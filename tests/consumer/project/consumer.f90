@@ -28,12 +28,15 @@ program consumer
   s = gp_table_open_file_f('/nonexistent.csv', GP_SCHEME_MONOTONE, GP_RANGE_ERROR, t, msg)
   if (s /= GP_ERR_IO) stop 3
   print *, 'fortran: ', trim(msg)
-  ! Family: the default is of family "any"; a family's DEM table is built in, or unavailable.
+  ! Family: the default is Eq. (11), of family "any" and no replicas, until the dendritic DEM
+  ! table is built in, then that table (3 replicas or more); a family's table is built in, or unavailable.
   s = gp_table_open_builtin(GP_SCHEME_MONOTONE, GP_RANGE_ERROR, t)
   s = gp_table_family(t, fam)
-  if (s /= GP_OK .or. fam /= GP_FAMILY_ANY) stop 4
+  if (s /= GP_OK .or. (fam /= GP_FAMILY_ANY .and. fam /= GP_FAMILY_DENDRITIC)) stop 4
   s = gp_packing_fraction_std(t, 0.8_c_double, 0.01_c_double, sd, runs)
-  if (s /= GP_OK .or. runs /= 0) stop 5
+  if (s /= GP_OK) stop 5
+  if (fam == GP_FAMILY_ANY .and. runs /= 0) stop 5
+  if (fam == GP_FAMILY_DENDRITIC .and. runs < 3) stop 5
   call gp_table_close(t)
   s = gp_table_open_builtin_family(GP_FAMILY_DENDRITIC, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, t)
   if (s == GP_OK) then
