@@ -210,24 +210,44 @@ double interpolate_without(const gd::TableData& t, std::size_t drop_i, std::size
 }
 
 // Leave-one-out at every interior node: the node's chi row (then its St column) is removed, the
-// rest interpolated at the node and compared with its DEM mean and replica scatter.
+// rest interpolated at the node and compared with its DEM mean and replica scatter. The error e
+// carries the replicas' noise: the node's mean (s^2/n) and the interpolant's, sum_j w_j^2
+// s_j^2/n_j with w_j the interpolant's sensitivity to node j (by perturbing it), s^2 the replica
+// variance pooled over the node's St column (three replicas' own sd is too noisy to divide by).
+// What exceeds that noise, sqrt(mean e^2 - mean noise^2), is the interpolation's own error.
 int table_leave_one_out(const std::string& path, gp_scheme scheme) {
   const gd::TableData t = gd::read_table_file(path);
   const std::size_t nc = t.n_chi(), ns = t.n_st(), none = static_cast<std::size_t>(-1);
   const std::string tmp = "/tmp/grainpack_loo_" + std::to_string(::getpid()) + ".csv";
-  std::printf("| chi | log10 St | g (DEM) | g_std | n_runs | without chi row: error | without St column: error |\n|---|---|---|---|---|---|---|\n");
+  std::vector<double> pooled(ns, 0.0);
+  for (std::size_t j = 0; j < ns; ++j) {
+    int m = 0;
+    for (std::size_t i = 0; i < nc; ++i)
+      if (t.n_runs[t.index(i, j)] >= 2) {
+        pooled[j] += t.g_std[t.index(i, j)] * t.g_std[t.index(i, j)];
+        ++m;
+      }
+    if (m) pooled[j] /= m;
+  }
+  auto mean_var = [&](std::size_t k) { return t.n_runs[k] >= 2 ? pooled[k / nc] / t.n_runs[k] : 0.0; };
+  std::printf("| chi | log10 St | g (DEM) | g_std | n_runs | without chi row: error | without St column: error | noise sd of the error (chi, St) | z = error / noise sd (chi, St) |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
   int nodes = 0, over = 0, no_sd = 0;
   double worst = 0;
+  // Per axis: number of errors with a noise estimate, sum e^2, sum noise^2, sum z^2, sum sd^2.
+  struct Sums { int n = 0; double e2 = 0, v = 0, z2 = 0, sd2 = 0; } sums[2];
   for (std::size_t i = 0; i < nc; ++i)
     for (std::size_t j = 0; j < ns; ++j) {
       const bool in_chi = i > 0 && i + 1 < nc && nc > 2, in_st = j > 0 && j + 1 < ns && ns > 2;
       if (!in_chi && !in_st) continue;
       const std::size_t k = t.index(i, j);
-      std::string cells[2] = {"–", "–"};
+      std::string cells[2] = {"–", "–"}, noise[2] = {"–", "–"}, zs[2] = {"–", "–"};
       for (int axis = 0; axis < 2; ++axis) {
         if (!(axis == 0 ? in_chi : in_st)) continue;
-        const double e = interpolate_without(t, axis == 0 ? i : none, axis == 0 ? none : j, t.chi[i], t.log10_st[j], scheme, tmp) - t.g[k];
-        char b[32];
+        const std::size_t di = axis == 0 ? i : none, dj = axis == 0 ? none : j;
+        const double ghat = interpolate_without(t, di, dj, t.chi[i], t.log10_st[j], scheme, tmp);
+        const double e = ghat - t.g[k];
+        char b[48];
         // One run (or a correlation): no replica sd to compare with.
         const bool has_sd = t.n_runs[k] >= 2;
         std::snprintf(b, sizeof b, "%+.4f%s", e, !has_sd ? " (no sd)" : std::abs(e) > t.g_std[k] ? " (> sd)" : "");
@@ -236,13 +256,45 @@ int table_leave_one_out(const std::string& path, gp_scheme scheme) {
         over += has_sd && std::abs(e) > t.g_std[k];
         no_sd += !has_sd;
         worst = std::max(worst, std::abs(e));
+        if (!has_sd) continue;
+        double var = mean_var(k);
+        const double delta = 1e-5;
+        for (std::size_t m = 0; m < t.g.size(); ++m) {
+          if (m == k || mean_var(m) == 0) continue;
+          const std::size_t mi = m % nc, mj = m / nc;  // the table stores St-major: index(i, j) = j * nc + i
+          if (t.index(mi, mj) != m || mi == di || mj == dj) continue;
+          gd::TableData p = t;
+          p.g[m] += delta;
+          const double w = (interpolate_without(p, di, dj, t.chi[i], t.log10_st[j], scheme, tmp) - ghat) / delta;
+          var += w * w * mean_var(m);
+        }
+        const double sd_e = std::sqrt(var);
+        std::snprintf(b, sizeof b, "%.4f", sd_e);
+        noise[axis] = b;
+        std::snprintf(b, sizeof b, "%+.1f", sd_e > 0 ? e / sd_e : 0.0);
+        zs[axis] = b;
+        Sums& su = sums[axis];
+        ++su.n;
+        su.e2 += e * e;
+        su.v += var;
+        su.z2 += var > 0 ? e * e / var : 0;
+        su.sd2 += t.g_std[k] * t.g_std[k];
       }
-      std::printf("| %.4f | %g | %.4f | %.4f | %d | %s | %s |\n", t.chi[i], t.log10_st[j], t.g[k], t.g_std[k], t.n_runs[k],
-                  cells[0].c_str(), cells[1].c_str());
+      std::printf("| %.4f | %g | %.4f | %.4f | %d | %s | %s | %s, %s | %s, %s |\n", t.chi[i], t.log10_st[j], t.g[k], t.g_std[k], t.n_runs[k],
+                  cells[0].c_str(), cells[1].c_str(), noise[0].c_str(), noise[1].c_str(), zs[0].c_str(), zs[1].c_str());
     }
   std::remove(tmp.c_str());
   std::printf("\n%d leave-one-out interpolations, %d above the node's replica sd, %d at nodes of one run (no sd), largest |error| %.4f\n",
               nodes, over, no_sd, worst);
+  for (int axis = 0; axis < 2; ++axis) {
+    const Sums& su = sums[axis];
+    if (su.n == 0) continue;
+    const double rms_e = std::sqrt(su.e2 / su.n), rms_noise = std::sqrt(su.v / su.n), rms_sd = std::sqrt(su.sd2 / su.n);
+    const double own = std::sqrt(std::max(0.0, rms_e * rms_e - rms_noise * rms_noise));
+    std::printf("without the %s: %d errors, rms %.4f against a replica noise of rms %.4f (mean z^2 %.2f; 1 if the errors were noise only): "
+                "the interpolation's own error ~%.4f, %s the rms replica sd %.4f\n",
+                axis == 0 ? "chi row" : "St column", su.n, rms_e, rms_noise, su.z2 / su.n, own, own < rms_sd ? "under" : "NOT under", rms_sd);
+  }
   return 0;
 }
 

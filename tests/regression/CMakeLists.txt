@@ -43,6 +43,22 @@ add_test(NAME regression.table_loo_finds_an_outlier
   COMMAND grainpack_cli table loo ${CMAKE_CURRENT_SOURCE_DIR}/loo_outlier.v2.csv)
 set_tests_properties(regression.table_loo_finds_an_outlier PROPERTIES LABELS regression
   PASS_REGULAR_EXPRESSION "\\| 0\\.7500 \\| 1 \\| 0\\.4350 \\| 0\\.0050 \\| 3 \\| -0\\.0500 \\(> sd\\) \\| -0\\.0500 \\(> sd\\) \\|")
+# The noise in a leave-one-out error, propagated exactly for the bilinear scheme: at chi = 0.9 the
+# chi row between 0.75 and 1.0 weighs 0.4, 0.6 (sd sqrt(1 + 0.52) 0.005/sqrt(3) = 0.0036), the St
+# column its two neighbours 0.5 each (sqrt(1.5) 0.005/sqrt(3) = 0.0035).
+add_test(NAME regression.table_loo_noise_propagated
+  COMMAND grainpack_cli table loo --scheme bilinear ${CMAKE_CURRENT_SOURCE_DIR}/loo_outlier.v2.csv)
+set_tests_properties(regression.table_loo_noise_propagated PROPERTIES LABELS regression
+  PASS_REGULAR_EXPRESSION "\\| 0\\.9000 \\| 1 \\| 0\\.4300 \\| 0\\.0050 \\| 3 \\| [^|]+ \\| [^|]+ \\| 0\\.0036, 0\\.0035 \\|")
+# The outlier is more than noise along both axes; a plane plus replica noise is noise only.
+add_test(NAME regression.table_loo_outlier_is_not_noise
+  COMMAND grainpack_cli table loo ${CMAKE_CURRENT_SOURCE_DIR}/loo_outlier.v2.csv)
+set_tests_properties(regression.table_loo_outlier_is_not_noise PROPERTIES LABELS regression
+  PASS_REGULAR_EXPRESSION "chi row: [^\n]*, NOT under the rms[^\n]*\nwithout the St column: [^\n]*, NOT under the rms")
+add_test(NAME regression.table_loo_noise_only
+  COMMAND grainpack_cli table loo ${CMAKE_CURRENT_SOURCE_DIR}/loo_noise.v2.csv)
+set_tests_properties(regression.table_loo_noise_only PROPERTIES LABELS regression
+  PASS_REGULAR_EXPRESSION "chi row: [^\n]*, under the rms[^\n]*\nwithout the St column: [^\n]*, under the rms")
 if(GRAINPACK_BUILD_PRECOMPUTE)
   add_test(NAME regression.sweep_skips_a_failed_job
     COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:gp_sweep>" "-DSRC=${CMAKE_CURRENT_SOURCE_DIR}/sweep"
