@@ -31,7 +31,7 @@ struct UsageError : std::runtime_error {
 
 // Every option's value; a number left NaN was not given.
 struct Opts {
-  std::string family, table, scheme = "monotone", out, file;
+  std::string family, table, table_family = "any", scheme = "monotone", out, file;
   std::vector<std::string> files;
   double theta_deg = NAN, xi = NAN, aspect = NAN, chi = NAN, st = NAN, rho_s = NAN, rho_f = NAN, mu = NAN, d = NAN,
          g = 9.81, v = NAN, free_fall_height = NAN, gap = 0.01, start = 10, rtol = 1e-9, chi_min = 0.5, chi_max = 1,
@@ -151,8 +151,14 @@ int cmd_lookup(const Opts& o) {
   gp_table* t = nullptr;
   gp_status s;
   char msg[512] = {0};
-  if (!o.table.empty()) s = gp_table_open_file(o.table.c_str(), scheme, policy, &t, msg, sizeof msg);
-  else s = gp_table_open_builtin(scheme, policy, &t);
+  const gp_family fam = o.table_family == "dendritic" ? GP_FAMILY_DENDRITIC
+                        : o.table_family == "globular" ? GP_FAMILY_GLOBULAR
+                                                       : GP_FAMILY_ANY;
+  if (!o.table.empty()) s = gp_table_open_file_family(o.table.c_str(), fam, scheme, policy, &t, msg, sizeof msg);
+  else s = gp_table_open_builtin_family(fam, scheme, policy, &t);
+  if (s == GP_ERR_UNAVAILABLE)
+    throw std::runtime_error("--family " + o.table_family + ": this libgrainpack has no built-in " + o.table_family +
+                             " table (tables/README.md); give --table, or leave --family out for the default");
   if (s < 0) throw std::runtime_error(msg[0] ? msg : gp_status_string(s));
   const double chi = need(o.chi, "--chi"), st = need(o.st, "--st");
   double g, dchi, dst, gstd = 0;
@@ -387,6 +393,8 @@ int main(int argc, char** argv) {
   lookup->add_option("--chi", o.chi, "shape parameter chi")->check(kFinite);
   lookup->add_option("--st", o.st, "Stokes number")->check(kFinite);
   lookup->add_option("--table", o.table, "a table file");
+  lookup->add_option("--family", o.table_family, "the built-in table of this family, or the family --table must be: any | dendritic | globular [any: the default table]")
+      ->check(CLI::IsMember({"any", "dendritic", "globular"}));
   auto schemes = CLI::IsMember({"monotone", "bilinear"});
   lookup->add_option("--scheme", o.scheme, "monotone | bilinear [monotone]")->check(schemes);
   lookup->add_flag("--clamp", o.clamp, "evaluate a point outside the table at its edge (without: an error)");

@@ -27,6 +27,8 @@ program_error_tests(
   "grainpack_cli|table_subcommand|table convert x.csv|A subcommand is required"
   "grainpack_cli|bad_family|shape cube|unknown shape family"
   "grainpack_cli|missing_file|lookup --chi 0.7 --st 0.1 --table /nonexistent.csv|/nonexistent.csv: cannot open"
+  "grainpack_cli|lookup_bad_family|lookup --chi 0.9 --st 0.1 --family hexapod|--family: hexapod not in"
+  "grainpack_cli|lookup_wrong_family|lookup --chi 0.9 --st 0.1 --family dendritic --table ${CMAKE_CURRENT_SOURCE_DIR}/loo_noise.v2.csv|family globular, not dendritic"
   "grainpack_cli|inverse_impossible|inverse globular --chi 0.5|no globular envelope has chi"
   "grainpack_cli|settle_upward|stokes --rho-s 900 --rho-f 1000 --mu 1e-3 --d 1e-3|must exceed fluid density")
 # --help works on every subcommand (CLI11), the table's own subcommands too
