@@ -126,8 +126,14 @@ int cmd_ingot(Config c) {
   cmp << "packing,final_bed_height_m,time_to_pack_s,mass_error_rel,wall_s\n";
   std::printf("ingot sedimentation: H = %.3f m, %d cells, t_end = %.0f s, chi = %.3f\n", c.height_m, c.cells, c.t_end_s, c.chi_values.front());
   // The table's packing fraction at the case's own St (the first grains' size and settling speed),
-  // to label its curve beside the constants from the literature.
-  std::string table_label = "table";
+  // to label its curve beside the constants from the literature: short in the key (gnuplot drops
+  // a key wider than the plot), the St detail in the title's second line.
+  gp_family fam = GP_FAMILY_ANY;
+  gp_table_family(t.t, &fam);
+  const std::string table_name = fam == GP_FAMILY_DENDRITIC ? "dendritic DEM table"
+                                 : fam == GP_FAMILY_GLOBULAR ? "globular DEM table"
+                                                             : "table";
+  std::string table_label = table_name, table_detail;
   {
     Column probe(c, t.t);
     double v0 = 0, st = 0, gp = 0;
@@ -136,17 +142,20 @@ int cmd_ingot(Config c) {
     double st_min = 0, st_max = 0;
     gp_table_range(t.t, nullptr, nullptr, &st_min, &st_max);
     if (gp_packing_fraction(t.t, 1, &chi0, &st, &gp, nullptr, nullptr) >= 0) {
-      char b[160];
-      std::snprintf(b, sizeof b, "table at each cell St: g_p = %.3f at t = 0 (chi = %.3f, St = %.2g%s)", gp, chi0, st,
-                    st < st_min ? ", below the table: its lowest St" : st > st_max ? ", above the table: its highest St" : "");
+      char b[200];
+      std::snprintf(b, sizeof b, "the %s at each cell's St: chi = %.3f, St = %.2g at t = 0%s", table_name.c_str(), chi0, st,
+                    st < st_min ? " (below the table: its lowest St)" : st > st_max ? " (above the table: its highest St)" : "");
+      table_detail = b;
+      std::snprintf(b, sizeof b, "%s: g_p = %.3f at t = 0", table_name.c_str(), gp);
       table_label = b;
-      std::printf("%s\n", b);
+      std::printf("%s; %s\n", table_label.c_str(), table_detail.c_str());
     }
   }
   std::ostringstream g;
   g << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key below\nset grid\n";
   g << "set output '" << c.output_dir << "/comparison_bed.png'\nset xlabel 'time t (s)'\nset ylabel 'bed height (m)'\n";
-  g << "set title 'Bed height for four packing-fraction choices'\nplot ";
+  g << "set key below vertical maxcols 1\nset title \"Bed height for four packing-fraction choices"
+    << (table_detail.empty() ? "" : "\\n" + table_detail) << "\"\nplot ";
   bool first = true;
   for (const auto& v : variants) {
     Config cv = c;
