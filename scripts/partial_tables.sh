@@ -2,12 +2,15 @@
 # Reports on the table sweeps while they run: for each family, a partial table of the nodes that
 # every shape has finished (gp_sweep table --partial; not a table to ship), its leave-one-out and
 # its comparison with docs/validation/experiments.csv, written to docs/tables/partial_*.md.
-#   scripts/partial_tables.sh [BUILD_DIR]      (default build/)
+#   scripts/partial_tables.sh [BUILD_DIR [FAMILY...]]      (default build/, both families)
 set -eu
 build=${1:-build}
+[ $# -gt 0 ] && shift
+families=${*:-dendritic globular}
 mkdir -p docs/tables
 tmp=$(mktemp -d)
-for fam in dendritic globular; do
+for fam in $families; do
+  case $fam in dendritic|globular) ;; *) echo "partial_tables.sh: family must be dendritic or globular, got '$fam'" >&2; exit 2 ;; esac
   sweep=precompute/sweeps/tables_$fam.sweep
   part=$tmp/${fam}_partial.csv
   "$build/precompute/gp_sweep" table "$sweep" --partial "$part" > "$tmp/log" 2>&1 || { cat "$tmp/log" >&2; exit 1; }
@@ -29,4 +32,4 @@ for fam in dendritic globular; do
   } > docs/tables/partial_vs_experiments_$fam.md
 done
 rm -rf "$tmp"
-echo "docs/tables/partial_loo_{dendritic,globular}.md, docs/tables/partial_vs_experiments_{dendritic,globular}.md"
+echo "$families: docs/tables/partial_loo_<family>.md, docs/tables/partial_vs_experiments_<family>.md"
