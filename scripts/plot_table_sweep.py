@@ -105,10 +105,14 @@ for k, lst in enumerate(sts):
     colour = plt.get_cmap("plasma")(k / max(1, len(sts) - 1))
     for fam, style in (("dendritic", "o-"), ("globular", "s--")):
         pts = sorted((chi_of[s], *stat(v)) for (s, l), v in nodes.items() if l == lst and family[s] in (fam, "both"))
-        if len(pts) < 2 and fam == "globular":
+        # A family's line needs a shape of its own beside the shared spheres; one that lacks
+        # shapes or seeds is said to be partial.
+        if sum(1 for (s, l) in nodes if l == lst and family[s] == fam) == 0:
             continue
+        n_fam = sum(1 for s in shapes if family[s] in (fam, "both"))
+        partial = len(pts) < n_fam or min(p[3] for p in pts) < max(len(v) for v in nodes.values())
         ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts], fmt=style, ms=4, capsize=2, color=colour,
-                    label=f"{fam}, St = {10 ** lst:.3g}")
+                    label=f"{fam}, St = {10 ** lst:.3g}" + (" (partial)" if partial else ""))
 chi = [0.5 + 0.005 * i for i in range(101)]
 ax.plot(chi, [0.616 + 0.084 * (1 - c) - 1.340 * (1 - c) ** 2 for c in chi], "k:", label="Eq. (11), correlation")
 ax.set_xlabel("chi = d_env / l_env")
