@@ -15,7 +15,7 @@ bin=$(mktemp /tmp/gp_sweep.XXXXXX)
 cp "$B" "$bin"
 chmod 755 "$bin"
 worker() {
-  for n in st1e0 st1e-1 st1e-2 st1e-3 st1e1 st1e2 st1e3 st1e4 st1e5 st3e5; do
+  for n in st1e0 st1e-1 st1e-2 st1e-3 st3e0 st1e1 st3e1 st1e2 st1e3 st1e4 st1e5 st3e5; do
     OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_globular.sweep --only "_${n}_" || true
     OMP_NUM_THREADS=1 "$bin" run precompute/sweeps/tables_dendritic.sweep --only "_${n}_" || true
   done
