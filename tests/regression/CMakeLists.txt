@@ -113,6 +113,14 @@ if(GRAINPACK_BUILD_DEMO)
     "mushy1d|demo_bad_family|run ${CMAKE_CURRENT_SOURCE_DIR}/ingot_bad_family.case|table_family = 'hexapod': must be any, dendritic or globular")
 endif()
 program_error_tests(${program_errors})
+# The demo's globular ingot case on the built-in globular DEM table, where this build has one.
+if(GRAINPACK_BUILD_DEMO AND embed_globular)
+  add_test(NAME regression.ingot_globular_table
+    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:mushy1d>" "-DCASE=${PROJECT_SOURCE_DIR}/demo_solver/cases/ingot_globular.case"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/ingot_globular" -DFAMILY=globular -DLOW=0.45 -DHIGH=0.637
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/ingot_family_table.cmake)
+  set_tests_properties(regression.ingot_globular_table PROPERTIES LABELS regression)
+endif()
 if(GRAINPACK_BUILD_PRECOMPUTE)
   # SIGKILL of the real binaries at several moments, resumed: results equal an uninterrupted run's.
   add_test(NAME regression.kill9_resume

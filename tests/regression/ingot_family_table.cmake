@@ -1,0 +1,27 @@
+# The ingot case on a family's built-in DEM table, end to end: mushy1d must say it reads that
+# table, and its bed must lie between the beds of the constants around the table's g_p (the same
+# solid mass packs higher at a lower g_p), as comparison.csv reports them.
+#   cmake -DEXE=mushy1d -DCASE=... -DWORK=... -DFAMILY=globular -DLOW=0.45 -DHIGH=0.637 -P ingot_family_table.cmake
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND ${EXE} ingot ${CASE} --out ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "mushy1d ingot failed (${rc}): ${err}")
+endif()
+if(NOT out MATCHES "${FAMILY} DEM table: g_p = (0\\.[0-9]+) at t = 0")
+  message(FATAL_ERROR "no '${FAMILY} DEM table: g_p = ...' line in: ${out}")
+endif()
+set(gp ${CMAKE_MATCH_1})
+if(NOT (gp GREATER LOW AND gp LESS HIGH))
+  message(FATAL_ERROR "the table's g_p ${gp} is not between the constants ${LOW} and ${HIGH}")
+endif()
+file(STRINGS ${WORK}/comparison.csv rows)
+foreach(row ${rows})
+  string(REPLACE "," ";" f "${row}")
+  list(GET f 0 name)
+  list(GET f 1 bed)
+  set(bed_${name} ${bed})
+endforeach()
+if(NOT (bed_table LESS bed_const_${LOW} AND bed_table GREATER bed_const_${HIGH}))
+  message(FATAL_ERROR "bed with the table ${bed_table} m is not between const_${HIGH} (${bed_const_${HIGH}} m) and const_${LOW} (${bed_const_${LOW}} m)")
+endif()
+message(STATUS "g_p ${gp}: bed ${bed_table} m between ${bed_const_${HIGH}} and ${bed_const_${LOW}} m")
