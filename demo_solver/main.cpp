@@ -152,9 +152,9 @@ int cmd_ingot(Config c) {
     }
   }
   std::ostringstream g;
-  g << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key below\nset grid\n";
+  g << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key below vertical maxcols 1\nset grid\n";
   g << "set output '" << c.output_dir << "/comparison_bed.png'\nset xlabel 'time t (s)'\nset ylabel 'bed height (m)'\n";
-  g << "set key below vertical maxcols 1\nset title \"Bed height for four packing-fraction choices"
+  g << "set title \"Bed height for four packing-fraction choices"
     << (table_detail.empty() ? "" : "\\n" + table_detail) << "\"\nplot ";
   bool first = true;
   for (const auto& v : variants) {

@@ -265,15 +265,16 @@ int table_leave_one_out(const std::string& path, gp_scheme scheme) {
         if (!has_sd) continue;
         double var = mean_var(k);
         const double delta = 1e-5;
-        for (std::size_t m = 0; m < t.g.size(); ++m) {
-          if (m == k || mean_var(m) == 0) continue;
-          const std::size_t mi = m % nc, mj = m / nc;  // the table stores St-major: index(i, j) = j * nc + i
-          if (t.index(mi, mj) != m || mi == di || mj == dj) continue;
-          gd::TableData p = t;
-          p.g[m] += delta;
-          const double w = (interpolate_without(p, di, dj, t.chi[i], t.log10_st[j], scheme, tmp) - ghat) / delta;
-          var += w * w * mean_var(m);
-        }
+        gd::TableData p = t;  // each remaining node perturbed in turn, then restored
+        for (std::size_t mj = 0; mj < ns; ++mj)
+          for (std::size_t mi = 0; mi < nc; ++mi) {
+            const std::size_t m = t.index(mi, mj);
+            if (mi == di || mj == dj || mean_var(m) == 0) continue;
+            p.g[m] += delta;
+            const double w = (interpolate_without(p, di, dj, t.chi[i], t.log10_st[j], scheme, tmp) - ghat) / delta;
+            p.g[m] = t.g[m];
+            var += w * w * mean_var(m);
+          }
         const double sd_e = std::sqrt(var);
         std::snprintf(b, sizeof b, "%.4f", sd_e);
         noise[axis] = b;
