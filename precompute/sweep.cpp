@@ -250,6 +250,23 @@ RunState run_state(const std::string& prefix, double& g, double& se, double& chi
   return RunState::not_counted;
 }
 
+// Whether the file at path holds text but for its producer and date lines (which say when and by
+// which build it was written, not what it holds).
+bool same_but_provenance(const std::string& path, const std::string& text) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::ostringstream old;
+  old << in.rdbuf();
+  const auto strip = [](const std::string& all) {
+    std::istringstream is(all);
+    std::string line, kept;
+    while (std::getline(is, line))
+      if (line.rfind("# producer:", 0) != 0 && line.rfind("# date:", 0) != 0) kept += line + '\n';
+    return kept;
+  };
+  return strip(old.str()) == strip(text);
+}
+
 void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string& command) {
   const std::size_t ns = n_st(s), na = s.shapes.size();
   std::vector<double> chi(na, -1), lst_raw(ns, NAN);
@@ -348,7 +365,14 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
             {"date", date}};
   t.meta.insert(t.meta.end(), rest.begin(), rest.end());
   if (ns == 1) t.meta.push_back({"st_dependence", "one St node: the table is flat in St over log10_st_extent (the paper: weak St dependence at low St)"});
-  detail::write_table_file(s.table_path, t);
+  // A table whose data and header are those already on disk is left as it is: rerunning a finished
+  // sweep (a resumed worker does) must not turn a shipped table's checksum over its date alone.
+  const std::string text = detail::format_table(t);
+  if (same_but_provenance(s.table_path, text)) {
+    std::printf("%s: up to date (%zu chi x %zu St nodes), left as it is\n", s.table_path.c_str(), na, ns);
+    return;
+  }
+  detail::write_file_atomic(s.table_path, text);
   std::printf("wrote %s: %zu chi x %zu St nodes\n", s.table_path.c_str(), na, ns);
 }
 

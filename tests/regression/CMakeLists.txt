@@ -81,6 +81,10 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gp_sweep> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/sweep
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_plateau -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plateau.cmake)
   set_tests_properties(regression.sweep_plateau_rule PROPERTIES LABELS regression)
+  add_test(NAME regression.sweep_table_rewrite
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gp_sweep> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/sweep
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_table_rewrite -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_table_rewrite.cmake)
+  set_tests_properties(regression.sweep_table_rewrite PROPERTIES LABELS regression)
   add_test(NAME regression.sweep_st_nodes_case
     COMMAND gp_sweep case ${CMAKE_CURRENT_SOURCE_DIR}/sweep/st_nodes.sweep ball_air_s2)
   set_tests_properties(regression.sweep_st_nodes_case PROPERTIES LABELS regression
@@ -113,13 +117,20 @@ if(GRAINPACK_BUILD_DEMO)
     "mushy1d|demo_bad_family|run ${CMAKE_CURRENT_SOURCE_DIR}/ingot_bad_family.case|table_family = 'hexapod': must be any, dendritic or globular")
 endif()
 program_error_tests(${program_errors})
-# The demo's globular ingot case on the built-in globular DEM table, where this build has one.
-if(GRAINPACK_BUILD_DEMO AND embed_globular)
-  add_test(NAME regression.ingot_globular_table
-    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:mushy1d>" "-DCASE=${PROJECT_SOURCE_DIR}/demo_solver/cases/ingot_globular.case"
-            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/ingot_globular" -DFAMILY=globular -DLOW=0.45 -DHIGH=0.637
+# The demo's ingot cases on the built-in DEM tables, where this build has them: the globular case
+# on the globular table, the main case on the default when that is the dendritic table.
+function(ingot_family_test name case family low high)
+  add_test(NAME regression.${name}
+    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:mushy1d>" "-DCASE=${PROJECT_SOURCE_DIR}/demo_solver/cases/${case}"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}" -DFAMILY=${family} -DLOW=${low} -DHIGH=${high}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/ingot_family_table.cmake)
-  set_tests_properties(regression.ingot_globular_table PROPERTIES LABELS regression)
+  set_tests_properties(regression.${name} PROPERTIES LABELS regression)
+endfunction()
+if(GRAINPACK_BUILD_DEMO AND embed_globular)
+  ingot_family_test(ingot_globular_table ingot_globular.case globular 0.45 0.637)
+endif()
+if(GRAINPACK_BUILD_DEMO AND embed_dendritic AND embed_default STREQUAL embed_dendritic)
+  ingot_family_test(ingot_dendritic_default ingot.case dendritic 0.20 0.45)
 endif()
 if(GRAINPACK_BUILD_PRECOMPUTE)
   # SIGKILL of the real binaries at several moments, resumed: results equal an uninterrupted run's.
