@@ -29,17 +29,20 @@ def write_table(path):
     return str(path)
 
 
-def test_builtin_table_is_eq11():
-    t = grainpack.Table.builtin()
-    if t.family != "any":
-        pytest.skip("this build's default is a DEM family table, not Eq. (11)")
+def test_eq11_table_equals_the_correlation():
+    # The built-in default where this build has no DEM table, and the shipped correlation file
+    # always: Eq. (11) at every node, flat in St.
+    tables = [grainpack.Table(os.path.join(ROOT, "tables", "eq11_correlation.v1.csv"))]
+    if grainpack.Table.builtin().family == "any":
+        tables.append(grainpack.Table.builtin())
     chi = np.linspace(0.5, 1.0, 11)
-    g = t.packing_fraction(chi, 1e-2)
-    assert g.shape == chi.shape
-    for c, gg in zip(chi, g):
-        assert gg == pytest.approx(grainpack.correlation_eq11(c)[0], abs=1e-12)
-    assert "Eq. (11)" in t.provenance
-    assert t.size == (51, 1)
+    for t in tables:
+        g = t.packing_fraction(chi, 1e-2)
+        assert g.shape == chi.shape
+        for c, gg in zip(chi, g):
+            assert gg == pytest.approx(grainpack.correlation_eq11(c)[0], abs=1e-12)
+        assert "Eq. (11)" in t.provenance
+        assert t.size == (51, 1)
 
 
 def test_vectorised_equals_scalar_and_broadcasts(tmp_path):
