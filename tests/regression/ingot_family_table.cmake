@@ -2,11 +2,9 @@
 # table, and its bed must lie between the beds of the constants around the table's g_p (the same
 # solid mass packs higher at a lower g_p), as comparison.csv reports them.
 #   cmake -DEXE=mushy1d -DCASE=... -DWORK=... -DFAMILY=globular -DLOW=0.45 -DHIGH=0.637 -P ingot_family_table.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/run_ok.cmake)
 file(REMOVE_RECURSE ${WORK})
-execute_process(COMMAND ${EXE} ingot ${CASE} --out ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "mushy1d ingot failed (${rc}): ${err}")
-endif()
+run_ok(out ${EXE} ingot ${CASE} --out ${WORK})
 if(NOT out MATCHES "${FAMILY} DEM table: g_p = (0\\.[0-9]+) at t = 0")
   message(FATAL_ERROR "no '${FAMILY} DEM table: g_p = ...' line in: ${out}")
 endif()

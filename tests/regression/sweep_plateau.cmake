@@ -1,6 +1,7 @@
 # Runs `gp_sweep list` (EXE) on a copy of sweep/st_nodes.sweep in WORK with two time-limited
 # results of 20 grains, half of them awake: the one whose trace ends on a plateau counts, the one
 # whose g_omega still rose by 3 standard errors over the last fifth does not, and list says why.
+include(${CMAKE_CURRENT_LIST_DIR}/run_ok.cmake)
 file(REMOVE_RECURSE ${WORK})
 file(COPY ${SRC}/base.case ${SRC}/st_nodes.sweep DESTINATION ${WORK})
 file(MAKE_DIRECTORY ${WORK}/out_st_nodes)
@@ -13,10 +14,7 @@ set(head "# t_s step awake kinetic_energy_J g_omega g_omega_se n_cells z_top_m\n
 file(WRITE ${WORK}/out_st_nodes/ball_slow_s1.trace.tsv "${head}0 0 20 1 0.1 0 1 1\n4 1 20 1 0.50 0 1 1\n7 2 20 1 0.555 0 1 1\n8 3 10 1 0.558 0 1 1\n9 4 10 1 0.559 0 1 1\n10 5 10 1 0.56 0 1 1\n")
 # Still rising: 0.545 at t = 8, 0.56 at the stop.
 file(WRITE ${WORK}/out_st_nodes/ball_slow_s2.trace.tsv "${head}0 0 20 1 0.1 0 1 1\n4 1 20 1 0.50 0 1 1\n7 2 20 1 0.54 0 1 1\n8 3 10 1 0.545 0 1 1\n9 4 10 1 0.552 0 1 1\n10 5 10 1 0.56 0 1 1\n")
-execute_process(COMMAND ${EXE} list ${WORK}/st_nodes.sweep RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "exit status ${rc}: ${err}")
-endif()
+run_ok(out ${EXE} list ${WORK}/st_nodes.sweep)
 if(NOT out MATCHES "ball_slow_s1 +done  g = 0.5600  time_limit\n")
   message(FATAL_ERROR "the plateau run is not counted:\n${out}")
 endif()

@@ -2,6 +2,7 @@
 # three times: the first writes the table; the second finds its data unchanged and leaves the file
 # alone (a rerun must not turn a shipped table's checksum over its date); the third, after one
 # result changed, writes it again.
+include(${CMAKE_CURRENT_LIST_DIR}/run_ok.cmake)
 file(REMOVE_RECURSE ${WORK})
 file(COPY ${SRC}/base.case DESTINATION ${WORK})
 file(WRITE ${WORK}/t.sweep "base = base.case\nout_dir = out\ntable = t.v2.csv\nfamily = globular\nreplicas = 2\n"
@@ -20,10 +21,7 @@ foreach(node IN ITEMS slow fast)
   endforeach()
 endforeach()
 function(run_table expect)
-  execute_process(COMMAND ${EXE} table ${WORK}/t.sweep RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "gp_sweep table: exit status ${rc}: ${err}")
-  endif()
+  run_ok(out ${EXE} table ${WORK}/t.sweep)
   if(NOT out MATCHES "${expect}")
     message(FATAL_ERROR "gp_sweep table said '${out}', want '${expect}'")
   endif()
