@@ -25,9 +25,8 @@ struct Table {
   gp_table* t = nullptr;
   explicit Table(const Config& c) {
     char msg[512] = {0};
-    const gp_family f = c.table_family == "dendritic" ? GP_FAMILY_DENDRITIC
-                        : c.table_family == "globular" ? GP_FAMILY_GLOBULAR
-                                                       : GP_FAMILY_ANY;
+    gp_family f = GP_FAMILY_ANY;
+    gp_family_from_name(c.table_family.c_str(), &f);  // checked when the case was read
     const gp_status s = c.table_file.empty()
                             ? gp_table_open_builtin_family(f, GP_SCHEME_MONOTONE, GP_RANGE_CLAMP, &t)
                             : gp_table_open_file_family(c.table_file.c_str(), f, GP_SCHEME_MONOTONE, GP_RANGE_CLAMP, &t, msg, sizeof msg);
@@ -130,9 +129,7 @@ int cmd_ingot(Config c) {
   // a key wider than the plot), the St detail in the title's second line.
   gp_family fam = GP_FAMILY_ANY;
   gp_table_family(t.t, &fam);
-  const std::string table_name = fam == GP_FAMILY_DENDRITIC ? "dendritic DEM table"
-                                 : fam == GP_FAMILY_GLOBULAR ? "globular DEM table"
-                                                             : "table";
+  const std::string table_name = fam == GP_FAMILY_ANY ? "table" : std::string(gp_family_name(fam)) + " DEM table";
   std::string table_label = table_name, table_detail;
   {
     Column probe(c, t.t);

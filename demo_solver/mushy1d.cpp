@@ -66,7 +66,8 @@ Config parse_config(const std::string& text, const std::string& name) {
       else { c.packing = "constant"; c.packing_constant = num(val); if (!(c.packing_constant > 0 && c.packing_constant < 1)) fail("constant packing fraction must be in (0, 1)"); }
     } else if (key == "table_file") c.table_file = val;
     else if (key == "table_family") {
-      if (val != "any" && val != "dendritic" && val != "globular") fail("must be any, dendritic or globular");
+      gp_family f = GP_FAMILY_ANY;
+      if (gp_family_from_name(val.c_str(), &f) != GP_OK) fail("must be any, dendritic or globular");
       c.table_family = val;
     }
     else if (key == "chi_times_s") c.chi_times_s = list();

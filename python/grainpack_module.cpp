@@ -41,10 +41,10 @@ gp_range_policy range_of(const std::string& s) {
 }
 
 gp_family family_of(const std::string& s) {
-  if (s == "any") return GP_FAMILY_ANY;
-  if (s == "dendritic") return GP_FAMILY_DENDRITIC;
-  if (s == "globular") return GP_FAMILY_GLOBULAR;
-  throw py::value_error("family must be 'any', 'dendritic' or 'globular', not '" + s + "'");
+  gp_family f = GP_FAMILY_ANY;
+  if (gp_family_from_name(s.c_str(), &f) != GP_OK)
+    throw py::value_error("family must be 'any', 'dendritic' or 'globular', not '" + s + "'");
+  return f;
 }
 
 class Table {
@@ -131,7 +131,7 @@ class Table {
   std::string family() const {
     gp_family f = GP_FAMILY_ANY;
     check(gp_table_family(t_.get(), &f), "family");
-    return f == GP_FAMILY_DENDRITIC ? "dendritic" : f == GP_FAMILY_GLOBULAR ? "globular" : "any";
+    return gp_family_name(f);
   }
   std::string repr() const {
     const auto [nc, ns] = size();

@@ -101,16 +101,17 @@ fig.savefig(os.path.join(img, f"g_vs_st{suffix}.png"), dpi=130)
 # g against chi at each St node, both families.
 sts = sorted({lst for (_, lst) in nodes})
 fig, ax = plt.subplots(figsize=(10, 5))
+max_replicas = max(len(v) for v in nodes.values())
 for k, lst in enumerate(sts):
     colour = plt.get_cmap("plasma")(k / max(1, len(sts) - 1))
     for fam, style in (("dendritic", "o-"), ("globular", "s--")):
         pts = sorted((chi_of[s], *stat(v)) for (s, l), v in nodes.items() if l == lst and family[s] in (fam, "both"))
         # A family's line needs a shape of its own beside the shared spheres; one that lacks
         # shapes or seeds is said to be partial.
-        if sum(1 for (s, l) in nodes if l == lst and family[s] == fam) == 0:
+        if not any(l == lst and family[s] == fam for (s, l) in nodes):
             continue
         n_fam = sum(1 for s in shapes if family[s] in (fam, "both"))
-        partial = len(pts) < n_fam or min(p[3] for p in pts) < max(len(v) for v in nodes.values())
+        partial = len(pts) < n_fam or min(p[3] for p in pts) < max_replicas
         ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts], fmt=style, ms=4, capsize=2, color=colour,
                     label=f"{fam}, St = {10 ** lst:.3g}" + (" (partial)" if partial else ""))
 chi = [0.5 + 0.005 * i for i in range(101)]

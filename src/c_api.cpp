@@ -315,6 +315,19 @@ gp_status gp_table_open_file(const char* path, gp_scheme scheme, gp_range_policy
   return gp_table_open_file_family(path, GP_FAMILY_ANY, scheme, policy, out, errmsg, errmsg_len);
 }
 
+const char* gp_family_name(gp_family family) {
+  gd::Family f = gd::Family::any;
+  return family_from(family, f) ? gd::family_name(f) : nullptr;
+}
+
+gp_status gp_family_from_name(const char* name, gp_family* family) {
+  if (!name || !family) return GP_ERR_NULL_ARG;
+  gd::Family f = gd::Family::any;
+  if (!gd::family_from_name(name, f)) return GP_ERR_DOMAIN;
+  *family = static_cast<gp_family>(static_cast<int>(f));
+  return GP_OK;
+}
+
 gp_status gp_table_family(const gp_table* t, gp_family* family) {
   if (!t || !family) return GP_ERR_NULL_ARG;
   *family = static_cast<gp_family>(static_cast<int>(t->data.family));

@@ -84,6 +84,15 @@ const char* family_name(Family f) {
   return "any";
 }
 
+bool family_from_name(std::string_view name, Family& f) {
+  for (Family k : {Family::any, Family::dendritic, Family::globular})
+    if (name == family_name(k)) {
+      f = k;
+      return true;
+    }
+  return false;
+}
+
 TableData parse_table(std::string_view text, const std::string& name) {
   TableData t;
   if (text.empty()) fail(name, 1, "empty file");
@@ -155,10 +164,8 @@ TableData parse_table(std::string_view text, const std::string& name) {
         have_extent = true;
       }
       if (key == "family") {
-        if (value == "dendritic") t.family = Family::dendritic;
-        else if (value == "globular") t.family = Family::globular;
-        else if (value == "any") t.family = Family::any;
-        else fail(name, line_no, "family must be dendritic, globular or any, got '" + value + "'");
+        if (!family_from_name(value, t.family))
+          fail(name, line_no, "family must be dendritic, globular or any, got '" + value + "'");
         have_family = true;
       }
       t.meta.emplace_back(std::move(key), std::move(value));

@@ -16,6 +16,8 @@ inline constexpr int kTableFormatVersion = 2;
 // The grain family a table is made for: our packings do not collapse on chi across families.
 enum class Family { any = 0, dendritic = 1, globular = 2 };
 const char* family_name(Family f);
+// The family named "any", "dendritic" or "globular"; false for any other name.
+bool family_from_name(std::string_view name, Family& f);
 inline constexpr std::string_view kTableColumns = "chi,log10_st,g,g_std,n_runs";
 
 struct TableData {

@@ -151,9 +151,8 @@ int cmd_lookup(const Opts& o) {
   gp_table* t = nullptr;
   gp_status s;
   char msg[512] = {0};
-  const gp_family fam = o.table_family == "dendritic" ? GP_FAMILY_DENDRITIC
-                        : o.table_family == "globular" ? GP_FAMILY_GLOBULAR
-                                                       : GP_FAMILY_ANY;
+  gp_family fam = GP_FAMILY_ANY;
+  gp_family_from_name(o.table_family.c_str(), &fam);  // CLI11 checked the name
   if (!o.table.empty()) s = gp_table_open_file_family(o.table.c_str(), fam, scheme, policy, &t, msg, sizeof msg);
   else s = gp_table_open_builtin_family(fam, scheme, policy, &t);
   if (s == GP_ERR_UNAVAILABLE)

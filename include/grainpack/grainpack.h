@@ -162,6 +162,12 @@ GP_EXPORT gp_status gp_table_open_file(const char* path, gp_scheme scheme, gp_ra
 GP_EXPORT gp_status gp_table_open_file_family(const char* path, gp_family family, gp_scheme scheme,
                                               gp_range_policy policy, gp_table** out, char* errmsg,
                                               size_t errmsg_len);
+/** A family's name, as table files and the programs spell it: "any", "dendritic", "globular";
+ *  NULL for a value that is not a family. */
+GP_EXPORT const char* gp_family_name(gp_family family);
+/** The family of a name ("any", "dendritic" or "globular").
+ *  \return GP_OK | GP_ERR_NULL_ARG | GP_ERR_DOMAIN (no family has that name) */
+GP_EXPORT gp_status gp_family_from_name(const char* name, gp_family* family);
 /** The family a table was made for (GP_FAMILY_ANY for a v1 file or a correlation). */
 GP_EXPORT gp_status gp_table_family(const gp_table* table, gp_family* family);
 /** Release a handle; NULL is a no-op. Not to be called while other threads use the handle. */

@@ -322,6 +322,26 @@ TEST(FamilyTest, FileFamilyIsReadCheckedAndNamed) {
   EXPECT_DOUBLE_EQ(grainpack::Table::from_file(glob).packing_fraction_std(0.75, 1.0), 0.01);
 }
 
+// One spelling of the family names for the table files, the programs and the Python module.
+TEST(FamilyTest, NamesAndFamiliesRoundTrip) {
+  for (gp_family f : {GP_FAMILY_ANY, GP_FAMILY_DENDRITIC, GP_FAMILY_GLOBULAR}) {
+    const char* name = gp_family_name(f);
+    ASSERT_NE(name, nullptr);
+    gp_family back = static_cast<gp_family>(7);
+    EXPECT_EQ(gp_family_from_name(name, &back), GP_OK) << name;
+    EXPECT_EQ(back, f) << name;
+  }
+  EXPECT_STREQ(gp_family_name(GP_FAMILY_DENDRITIC), "dendritic");
+  EXPECT_STREQ(gp_family_name(GP_FAMILY_GLOBULAR), "globular");
+  EXPECT_EQ(gp_family_name(static_cast<gp_family>(5)), nullptr);
+  gp_family f = GP_FAMILY_ANY;
+  EXPECT_EQ(gp_family_from_name("hexapod", &f), GP_ERR_DOMAIN);
+  EXPECT_EQ(gp_family_from_name("Dendritic", &f), GP_ERR_DOMAIN);
+  EXPECT_EQ(gp_family_from_name("", &f), GP_ERR_DOMAIN);
+  EXPECT_EQ(gp_family_from_name(nullptr, &f), GP_ERR_NULL_ARG);
+  EXPECT_EQ(gp_family_from_name("any", nullptr), GP_ERR_NULL_ARG);
+}
+
 // The built-in family tables: present and fit to be the default (the tables issue's bar: at
 // least 5 chi and 8 St nodes, 3 replicas at every node, and spheres at chi = 1), or absent
 // from this build and said to be (GP_ERR_UNAVAILABLE), never something in between.
