@@ -53,6 +53,10 @@ struct Case {
   double dt_s = 0;                 // if > 0, the time step itself (overrides dt_fraction)
   double max_overlap_fraction = 0.25;  // abort when an overlap exceeds this x sphere radius
   double list_skin = 1.0;          // neighbour-list skin / largest sphere radius, (0, 2]: speed only
+  // Multirate: every this many steps, a grain that nothing can touch within them (no sphere pair
+  // or wall within a reach bounded by the fastest grain's motion) flies them in one exact step
+  // of its own free motion and is left out of the steps between; 1 = off.
+  int free_flight_steps = 1;
   // sleeping and stopping
   bool sleep = true;
   double sleep_speed_m_s = 2e-4;   // a grain sleeps after sleep_steps below this speed ...

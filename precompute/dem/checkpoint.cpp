@@ -32,6 +32,10 @@ void get(const std::string& s, std::size_t& pos, T& v, const std::string& path) 
 }  // namespace
 
 void System::save(const std::string& path) const {
+  // Between flight boundaries the fliers are ahead of the others in time: no state to save.
+  if (!synchronous())
+    throw std::logic_error("checkpoint requested at step " + std::to_string(stats_.steps) +
+                           ", inside a free flight (save at a multiple of free_flight_steps)");
   std::string s(kMagic, 8);
   put(s, case_hash(case_));
   put(s, static_cast<std::uint64_t>(bodies_.size()));

@@ -48,17 +48,45 @@ template <bool kAll>
   // oscillates (the stiffness grows only as n, the damping rate as n^(3/2)).
   int touching[kMaxPairContacts];
   int n_touch = 0;
+  // Between flight boundaries a pair found far at the last one cannot touch: nothing to test.
+  if (!kAll && nl.ref[k].far_until > stats_.steps) return;
   auto overlaps = [&](int e) {
     const auto [i, j] = nl.ij[e];
     const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] + sh - pa[i]).squaredNorm();
     return d2 < rr * rr && d2 != 0;
   };
-  for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
-    if (overlaps(e)) {
-      if (n_touch < kMaxPairContacts) touching[n_touch] = e;
-      ++n_touch;
+  if (!kAll && classify_) {
+    // A flight boundary: also whether any sphere pair is within the reach of the coming flight.
+    bool near = false;
+    const double reach = flight_reach_;
+    for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
+      const auto [i, j] = nl.ij[e];
+      const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] + sh - pa[i]).squaredNorm();
+      if (d2 < (rr + reach) * (rr + reach)) near = true;
+      if (d2 < rr * rr && d2 != 0) {
+        if (n_touch < kMaxPairContacts) touching[n_touch] = e;
+        ++n_touch;
+      }
     }
+    if (near) {
+      std::atomic_ref<std::uint8_t>(near_[a]).store(1, std::memory_order_relaxed);
+      std::atomic_ref<std::uint8_t>(near_[b]).store(1, std::memory_order_relaxed);
+    } else if (skip_far_pairs_ && !point_grain_) {
+      lists_[a].ref[k].far_until = stats_.steps + flight_steps_;  // only a's thread writes a's list
+    }
+  } else {
+    for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
+      if (overlaps(e)) {
+        if (n_touch < kMaxPairContacts) touching[n_touch] = e;
+        ++n_touch;
+      }
+  }
   if (n_touch == 0) return;
+  // A pair skipped through the flight that just ended touches already: the reach bound failed.
+  if (!kAll && nl.ref[k].far_until == stats_.steps && stats_.steps > 0)
+    std::atomic_ref<std::int64_t>(stats_.far_pairs_found_touching).fetch_add(1, std::memory_order_relaxed);
+  // A flier touched before its flight ends: it lands at the next step (the reach bound failed).
+  if (!kAll && flying_[b]) std::atomic_ref<std::uint8_t>(cut_short_[b]).store(1, std::memory_order_relaxed);
   out.touch = true;
   out.f.setZero();
   out.t_a.setZero();
@@ -119,7 +147,7 @@ template <bool kAll>
       out.t_a += tr;
       out.t_b -= tr;
     }
-    if (memory_ && !kAll && (a_lo || B.asleep)) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), zeta});
+    if (memory_ && !kAll && (a_lo || B.asleep || flying_[b])) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), zeta});
     max_ovl = std::max(max_ovl, delta / std::min(ri, rj));
     ++n_contacts;
     // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
@@ -154,8 +182,10 @@ template <bool kAll>
 void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_out, double& max_ovl, std::int64_t& n_contacts) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   pair_out_.resize(bodies_.size());
-  auto moves = [&](std::size_t a) { return kAll || !bodies_[a].asleep; };
-  auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || (!kAll && bodies_[b].asleep); };
+  // A flier takes no part in the steps of its flight: its partners evaluate its pairs, as a
+  // sleeper's.
+  auto moves = [&](std::size_t a) { return kAll || (!bodies_[a].asleep && !flying_[a]); };
+  auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || (!kAll && (bodies_[b].asleep || flying_[b])); };
 #pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
     const std::size_t a = static_cast<std::size_t>(g);

@@ -20,13 +20,17 @@ void System::step() {
   // A fork/join costs microseconds, and far more when cores are shared: below a few thousand
   // awake contact spheres the step runs on one thread.
   par_ = static_cast<std::int64_t>(n_awake()) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
+  int n_flying = 0;
+  for (std::ptrdiff_t g = 0; g < n; ++g) n_flying += flying_[g] = flying(static_cast<std::size_t>(g));
+  if (n_flying > 0) par_ = static_cast<std::int64_t>(n_awake() - n_flying) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
+  begin_flights();
 #pragma omp parallel for schedule(static) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g)
-    if (!bodies_[g].asleep) {
+    if (!bodies_[g].asleep && !flying_[g]) {
       if (move_every_sphere_) update_world(static_cast<std::size_t>(g));
       else update_active(static_cast<std::size_t>(g));
     }
-  refresh_lists(false);
+  refresh_lists(false, classify_ ? flight_reach_ : 0.0);
   double max_ovl = stats_.max_overlap_frac;
   std::int64_t contacts = 0;
   if (point_grain_) {
@@ -59,10 +63,23 @@ void System::step() {
   const double Rb = tmpl_.bounding_radius;
   int bad = -1;
   grain_ke_.resize(bodies_.size());
+  const double span = flight_steps_ * dt_;
 #pragma omp parallel for schedule(static) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
     Body& b = bodies_[g];
-    if (b.asleep) continue;
+    if (b.asleep || flying_[g]) continue;
+    if (classify_ && !near_[g] && !near_walls(static_cast<std::size_t>(g), flight_reach_)) {
+      // Nothing can touch it before the next boundary: it flies there in one step.
+      fly(static_cast<std::size_t>(g), force_[g], span);
+      land_step_[g] = stats_.steps + flight_steps_;
+      b.calm_steps = 0;
+      grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(omega_[g]);
+      if (!b.x.allFinite() || !b.v.allFinite() || !b.L.allFinite()) {
+#pragma omp critical
+        bad = static_cast<int>(g);
+      }
+      continue;
+    }
     if (liquid_.on) {
       liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
     } else {
@@ -98,6 +115,16 @@ void System::step() {
   if (bad >= 0)
     throw std::runtime_error("numerical blow-up: grain " + std::to_string(bad) + " has a non-finite state at step " +
                              std::to_string(stats_.steps));
+  if (flight_steps_ > 1)
+    for (std::ptrdiff_t g = 0; g < n; ++g) {
+      if (classify_ && land_step_[g] > stats_.steps) ++stats_.flights;
+      near_[g] = 0;
+      if (cut_short_[g]) {
+        cut_short_[g] = 0;
+        land_step_[g] = stats_.steps + 1;
+        ++stats_.flights_cut_short;
+      }
+    }
   for (std::ptrdiff_t g = 0; g < n; ++g)
     if (wake_flag_[g]) {
       wake_flag_[g] = 0;

@@ -152,7 +152,7 @@ void System::build_pair(std::size_t a, int b, const Vector3d& sh, PairRef& ref, 
 // A pair's sphere list holds every pair that can touch while the two grains' relative motion
 // since its build is under the skin: the translation of b relative to a, plus for each grain
 // its rotation's largest sphere displacement, 2 sin(angle / 2) times the rotation reach.
-bool System::pair_valid(std::size_t a, int b, const PairRef& ref) const {
+bool System::pair_valid(std::size_t a, int b, const PairRef& ref, double margin) const {
   if (!ref.built) return false;
   if (point_grain_) return true;  // valid with the candidates (build_pair)
   const Body &A = bodies_[a], &B = bodies_[static_cast<std::size_t>(b)];
@@ -161,7 +161,7 @@ bool System::pair_valid(std::size_t a, int b, const PairRef& ref) const {
     return 2.0 * std::sqrt(std::max(0.0, (1.0 - c) * (1.0 + c)));
   };
   const double closing = ((A.x - ref.xa) - (B.x - ref.xb)).norm() + (chord(A.q, ref.qa) + chord(B.q, ref.qb)) * rotation_reach_;
-  return closing < skin_;
+  return closing + margin < skin_;
 }
 
 // Grain a's sphere lists anew for the candidates in `which` (sorted), the others' copied as they
@@ -190,7 +190,7 @@ void System::rebuild_pairs(std::size_t a, const std::vector<int>& which) {
 
 // Grain-level build: cells and candidates anew; a pair already built keeps its sphere list while
 // valid (all: every grain, sleepers too, every list from scratch).
-void System::rebuild_grain_lists(bool all) {
+void System::rebuild_grain_lists(bool all, double margin) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   const bool par = par_ || all;
   // Pair builds read every sphere of both grains: bring the inactive ones up to date.
@@ -223,7 +223,7 @@ void System::rebuild_grain_lists(bool all) {
     for (std::size_t k = 0; k < fresh.b.size(); ++k) {
       if (keep) {
         while (ko < L.b.size() && L.b[ko] < fresh.b[k]) ++ko;
-        if (ko < L.b.size() && L.b[ko] == fresh.b[k] && L.shift[ko] == fresh.shift[k] && pair_valid(a, L.b[ko], L.ref[ko])) {
+        if (ko < L.b.size() && L.b[ko] == fresh.b[k] && L.shift[ko] == fresh.shift[k] && pair_valid(a, L.b[ko], L.ref[ko], margin)) {
           fresh.ij.insert(fresh.ij.end(), L.ij.begin() + L.start[ko], L.ij.begin() + L.start[ko + 1]);
           fresh.ref[k] = L.ref[ko];
         }
@@ -242,7 +242,7 @@ void System::rebuild_grain_lists(bool all) {
   collect_active();
 }
 
-void System::refresh_lists(bool all) {
+void System::refresh_lists(bool all, double margin) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   // Candidates stay valid while no two centres have closed in by the skin since the grain-level
   // build: with D_g the displacement of grain g since then and any common vector c, two centres
@@ -254,12 +254,13 @@ void System::refresh_lists(bool all) {
   mean /= static_cast<double>(n);
   double worst = 0;
   for (std::ptrdiff_t g = 0; g < n; ++g) worst = std::max(worst, (bodies_[g].x - x_ref_[g] - mean).squaredNorm());
-  if (std::sqrt(worst) > 0.5 * skin_) return rebuild_grain_lists(false);
+  if (2 * std::sqrt(worst) + margin > skin_) return rebuild_grain_lists(false, margin);
   // Between grain-level builds: a grain that woke gets its candidates, and each awake grain's
-  // pairs that moved by the skin get their sphere lists anew, alone.
+  // pairs that moved by the skin get their sphere lists anew, alone. A flier's own lists serve
+  // no one until it lands (its partners evaluate its pairs from their lists): checked then.
   bool any = false;
   for (std::ptrdiff_t g = 0; g < n; ++g) {
-    if (bodies_[g].asleep) continue;
+    if (bodies_[g].asleep || flying_[g]) continue;
     NeighbourList& L = lists_[g];
     if (!has_list_[g]) {
       find_candidates(static_cast<std::size_t>(g), L);
@@ -269,13 +270,17 @@ void System::refresh_lists(bool all) {
     }
     auto& re = rebuilt_[g];
     re.clear();
-    for (std::size_t k = 0; k < L.b.size(); ++k)
-      if (!pair_valid(static_cast<std::size_t>(g), L.b[k], L.ref[k])) {
+    for (std::size_t k = 0; k < L.b.size(); ++k) {
+      // A pair skipped until the next flight boundary needs its list only then, and the boundary
+      // checks it (with the reach as margin) before anything reads it.
+      if (L.ref[k].far_until > stats_.steps) continue;
+      if (!pair_valid(static_cast<std::size_t>(g), L.b[k], L.ref[k], margin)) {
         re.push_back(static_cast<int>(k));
         need_world_[g] = 1;
         need_world_[L.b[k]] = 1;
         any = true;
       }
+    }
   }
   if (!any) return;
   const bool par = par_;

@@ -108,6 +108,12 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
               {"max_overlap_fraction", r.max_overlap_frac}, {"max_unbalanced_force_over_weight", r.max_unbalanced},
               {"mean_unbalanced_force_over_weight", r.mean_unbalanced}, {"awake_at_stop", r.awake_at_stop}, {"wakeups", r.wakeups},
               {"list_builds", r.list_builds}, {"overlapping_sphere_pairs_evaluated", r.contact_evals}, {"resumed", r.resumed}};
+  if (c.free_flight_steps > 1) {
+    o["run"]["free_flight_steps"] = c.free_flight_steps;
+    o["run"]["flights"] = r.flights;  // grain flights, since the last resume
+    o["run"]["flights_cut_short"] = r.flights_cut_short;
+    o["run"]["far_pairs_found_touching"] = r.far_pairs_found_touching;
+  }
   json profile = json::array();
   for (const auto& p : r.profile) profile.push_back({{"z_lo", p.z_lo}, {"z_hi", p.z_hi}, {"g", p.g}, {"n", p.n_cells}});
   o["profile"] = profile;
@@ -280,7 +286,10 @@ RunResult run_case(const Case& c, bool quiet) {
   // the next check waits sleep_steps steps (checking every step costs a full list build each).
   std::int64_t next_check_step = 0;
   for (;;) {
-    if (sys.stats().steps >= next_check_step && scope_at_rest()) {
+    // Stop tests, checkpoints and traces only where every grain is at the same time (between
+    // free flights' boundaries the fliers are ahead).
+    const bool sync = sys.synchronous();
+    if (sync && sys.stats().steps >= next_check_step && scope_at_rest()) {
       // Mechanical equilibrium check on every grain in scope; wake any that is not balanced.
       const auto F = sys.unbalanced_forces();
       int woken = 0;
@@ -305,11 +314,12 @@ RunResult run_case(const Case& c, bool quiet) {
       if (!c.sleep) next_check_step = sys.stats().steps + c.sleep_steps;
       if (!quiet) std::fprintf(stderr, "equilibrium check: woke %d unbalanced grains (%d with their neighbours)\n", woken, woken_all);
     }
-    if (sys.stats().time >= c.max_time_s) {
+    if (sync && sys.stats().time >= c.max_time_s) {
       r.status = "time_limit";
       break;
     }
     sys.step();
+    if (!sys.synchronous()) continue;
     trace.maybe_write(sys);
     if (seconds_since(last_ckpt) > c.checkpoint_wall_s) {
       sys.set_wall_time(wall_before + seconds_since(t0));
@@ -357,6 +367,9 @@ RunResult run_case(const Case& c, bool quiet) {
   r.mean_unbalanced = fsum / n;
   r.wakeups = sys.stats().wakeups;
   r.list_builds = sys.stats().list_builds;
+  r.flights = sys.stats().flights;
+  r.flights_cut_short = sys.stats().flights_cut_short;
+  r.far_pairs_found_touching = sys.stats().far_pairs_found_touching;
   r.contact_evals = sys.stats().contact_evals;
   r.bed_height = zmax;
   r.awake_at_stop = sys.n_awake();

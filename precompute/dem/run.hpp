@@ -24,6 +24,7 @@ struct RunResult {
   double sim_time = 0, wall_time = 0, dt = 0, max_overlap_frac = 0, max_unbalanced = 0,
          mean_unbalanced = 0;
   long long wakeups = 0, contact_evals = 0, list_builds = 0;
+  long long flights = 0, flights_cut_short = 0, far_pairs_found_touching = 0;  // free_flight_steps > 1; this process only
   double bed_height = 0;
   int awake_at_stop = 0;  // grains still moving when the run stopped (stop_scope = omega, time limit)
   bool resumed = false;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // DEM system: construction, cached poses, state queries. The rest of System lives by concern in
-// placement.cpp, neighbours.cpp, contact.cpp, integrate.cpp and checkpoint.cpp.
+// placement.cpp, neighbours.cpp, contact.cpp, integrate.cpp, free_flight.cpp and checkpoint.cpp.
 #include "system.hpp"
 
 #include <algorithm>
@@ -58,6 +58,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
                              std::to_string(tc) + " s): lower dt_s (at most " + std::to_string(0.5 * tc) +
                              " s) or use dt_fraction");
   kt_ = case_.tangential_stiffness_ratio * kn_;
+  flight_steps_ = case_.free_flight_steps;
   if (liquid_.on) {
     drag_ = DragModel{drag_law_from(case_.drag_law), case_.hindered, liquid_.rho_f, liquid_.mu, liquid_.d};
     lubrication_ = case_.lubrication == "legendre";
@@ -207,6 +208,10 @@ void System::reset_derived() {
   cell_start_.clear();  // no grain-level list yet
   springs_.clear();
   springs_out_.assign(n, {});
+  land_step_.assign(n, 0);
+  flying_.assign(n, 0);
+  near_.assign(n, 0);
+  cut_short_.assign(n, 0);
 }
 
 }  // namespace grainpack::dem

@@ -36,6 +36,12 @@ struct Stats {
   std::int64_t contact_evals = 0;  // sphere-pair contact tests that found an overlap
   std::int64_t list_builds = 0;    // grain-level neighbour-list rebuilds, over restarts
   double wall_s = 0;               // wall time of the run up to the last save, over restarts
+  // Multirate (free_flight_steps > 1), this process only (not in checkpoints): flights flown, and
+  // flights cut short because a grain touched the flier before it was due (0 when the reach
+  // bound holds).
+  std::int64_t flights = 0;
+  std::int64_t flights_cut_short = 0;
+  std::int64_t far_pairs_found_touching = 0;  // skipped pairs touching when next tested (0 when it holds)
 };
 
 class System {
@@ -49,6 +55,12 @@ class System {
   // Stop criterion: every grain asleep, or (with sleeping off) kinetic energy and unbalanced force
   // below the case's thresholds.
   bool at_rest() const;
+  // Every grain at the same simulated time: no free flight under way (always, with
+  // free_flight_steps = 1). Checkpoints, stop tests and measurements are taken only then.
+  bool synchronous() const { return flight_steps_ == 1 || stats_.steps % flight_steps_ == 0; }
+  // Grain g is flying: it moved through the current flight at its start and sits out the
+  // steps until the flight ends.
+  bool flying(std::size_t g) const { return land_step_[g] > stats_.steps; }
 
   // Resultant force on each grain from all its contacts plus gravity, with every grain treated as
   // awake (used for the final equilibrium check and by tests). Units N. torques: also the
@@ -79,6 +91,9 @@ class System {
   // Move every contact sphere each step instead of only those in neighbour lists (the results
   // must not change: tests compare the two).
   void move_every_sphere(bool on) { move_every_sphere_ = on; }
+  // Skip, between flight boundaries, the sphere tests of grain pairs that nothing can bring into
+  // touch before the next (on by default; the results must not change: tests compare the two).
+  void skip_far_pairs(bool on) { skip_far_pairs_ = on; }
 
   // World positions of grain g's contact spheres.
   void sphere_positions(std::size_t g, std::vector<Eigen::Vector3d>& out) const;
@@ -99,10 +114,11 @@ class System {
   struct PairRef;
   void find_candidates(std::size_t a, NeighbourList& out) const;
   void build_pair(std::size_t a, int b, const Eigen::Vector3d& shift, PairRef& ref, std::vector<std::pair<int, int>>& ij) const;
-  bool pair_valid(std::size_t a, int b, const PairRef& ref) const;
+  // margin: the list must also hold through that much more closing (a flight boundary's reach).
+  bool pair_valid(std::size_t a, int b, const PairRef& ref, double margin = 0) const;
   void rebuild_pairs(std::size_t a, const std::vector<int>& which);
-  void rebuild_grain_lists(bool all);
-  void refresh_lists(bool all);
+  void rebuild_grain_lists(bool all, double margin = 0);
+  void refresh_lists(bool all, double margin = 0);
   void reset_derived();
   // The contact forces of one candidate pair, seen from grain a: the force on a, the torques on
   // a (about its centre) and on the partner (about its image's centre). touch: a sphere pair
@@ -132,6 +148,12 @@ class System {
   // force f_n, for relative angular velocity w_rel (its own minus the partner's).
   Eigen::Vector3d rolling_torque(const Eigen::Vector3d& w_rel, double r_eff, double f_n) const;
   void liquid_step(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T);
+  // Multirate (free_flight.cpp). At a flight boundary: the reach within which a grain counts as
+  // near something, and whether flights are flown at all this time.
+  void begin_flights();
+  bool near_walls(std::size_t g, double reach) const;
+  // Grain g's free motion under force F (its weight) over span_s, exact for the step's drag.
+  void fly(std::size_t g, const Eigen::Vector3d& F, double span_s);
 
   Case case_;
   GrainTemplate tmpl_;
@@ -172,6 +194,9 @@ class System {
     // Both centres when the sphere pairs were found (b unshifted), and both orientations.
     Eigen::Vector3d xa = Eigen::Vector3d::Zero(), xb = Eigen::Vector3d::Zero();
     Eigen::Quaterniond qa = Eigen::Quaterniond::Identity(), qb = Eigen::Quaterniond::Identity();
+    // Multirate: no sphere pair of it can touch before this step (its evaluator found none within
+    // the reach at the last flight boundary), so its sphere tests are skipped until then.
+    std::int64_t far_until = 0;
   };
   // Per grain, CSR by candidate (sorted by b), sphere pairs sorted (i, j) within each: forces are
   // summed in an order that no list build changes (restarts stay bit-for-bit).
@@ -194,6 +219,15 @@ class System {
   static constexpr int kMaxPairContacts = 256;             // touching sphere pairs buffered per grain pair
   bool par_ = true;
   bool move_every_sphere_ = false;
+  bool skip_far_pairs_ = true;
+  // Multirate: flights last flight_steps_ steps; per grain, the step at which its flight ends
+  // (not flying when <= the step count); near_: something can touch the grain within the
+  // coming flight (written by the boundary step's force pass); cut_short_: a flier was touched.
+  int flight_steps_ = 1;
+  bool classify_ = false;     // this step is a flight boundary and flights are flown
+  double flight_reach_ = 0;   // m: the boundary step's reach (twice the bound on any closing)
+  std::vector<std::int64_t> land_step_;
+  std::vector<std::uint8_t> flying_, near_, cut_short_;
   // Cell list of grain centres (cell = 2 bounding radii + skin; periodic: the box width over a
   // whole number of cells, at least 3, so that the 3 x 3 neighbour cells are distinct).
   double cell_ = 0, cell_x_ = 0, cell_y_ = 0;

@@ -274,25 +274,8 @@ TEST(VoronoiTest, CellVolumesSumToTheDomain) {
   EXPECT_NEAR(r.g, 0.3, 1e-12);
 }
 
-// Thirty coarse dendrites settling in a small box: enough contacts and list rebuilds for the
-// bit-for-bit tests below, in a few seconds.
-Case small_dendrite_case() {
-  Case c;
-  c.shape = "dendrite";
-  c.n_spheres = 80;
-  c.n_grains = 30;
-  c.domain_m = {0.04, 0.04, 0.06};
-  return c;
-}
-
-void expect_same_grains(const System& a, const System& b) {
-  ASSERT_EQ(a.bodies().size(), b.bodies().size());
-  for (std::size_t g = 0; g < a.bodies().size(); ++g) {
-    EXPECT_EQ(a.bodies()[g].x, b.bodies()[g].x);  // bit for bit
-    EXPECT_EQ(a.bodies()[g].q.coeffs(), b.bodies()[g].q.coeffs());
-    EXPECT_EQ(a.bodies()[g].asleep, b.bodies()[g].asleep);
-  }
-}
+using test::expect_same_grains;
+using test::small_dendrite_case;
 
 // With friction the checkpoint also holds the tangential springs of the touching pairs.
 TEST(RestartTest, ResumedRunEqualsUninterruptedRun) {

@@ -79,6 +79,26 @@ inline void expect_weight_only(System& s) {
   }
 }
 
+// Thirty coarse dendrites settling in a small box: enough contacts and list rebuilds for the
+// bit-for-bit tests, in a few seconds.
+inline Case small_dendrite_case() {
+  Case c;
+  c.shape = "dendrite";
+  c.n_spheres = 80;
+  c.n_grains = 30;
+  c.domain_m = {0.04, 0.04, 0.06};
+  return c;
+}
+
+inline void expect_same_grains(const System& a, const System& b) {
+  ASSERT_EQ(a.bodies().size(), b.bodies().size());
+  for (std::size_t g = 0; g < a.bodies().size(); ++g) {
+    EXPECT_EQ(a.bodies()[g].x, b.bodies()[g].x);  // bit for bit
+    EXPECT_EQ(a.bodies()[g].q.coeffs(), b.bodies()[g].q.coeffs());
+    EXPECT_EQ(a.bodies()[g].asleep, b.bodies()[g].asleep);
+  }
+}
+
 }  // namespace grainpack::dem::test
 
 #endif  // GRAINPACK_TESTS_DEM_SCENES_HPP

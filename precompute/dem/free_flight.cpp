@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Multirate stepping: a grain that nothing can touch for the next free_flight_steps steps flies
+// them in one exact step of its free motion (weight, buoyancy, drag) and sits out the steps
+// between. A settling suspension is mostly such grains; the contact step stays where contacts are.
+#include "system.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grainpack::dem {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+// phi(z) = (1 - e^-z) / z and psi(z) = (z - 1 + e^-z) / z^2: the velocity and position weights of
+// the exact solution of dv/dt = c - (z / span) v over span.
+double phi(double z) { return z > 1e-4 ? -std::expm1(-z) / z : 1.0 - 0.5 * z + z * z / 6; }
+double psi(double z) { return z > 1e-4 ? (z + std::expm1(-z)) / (z * z) : 0.5 - z / 6 + z * z / 24; }
+
+}  // namespace
+
+
+// The reach: twice the bound on how far any two spheres can close within the flight, each grain
+// moving at most v_max span + a_max span^2 / 2 (v_max: the fastest grain's speed plus its
+// rotation's, a_max: the largest resultant force of the last step over the mass, at least the
+// buoyant weight's). Lists must hold through the reach too (refresh_lists' margin), so a pair
+// not in them cannot come within it either. A reach beyond half the skin flies nothing.
+void System::begin_flights() {
+  classify_ = false;
+  if (flight_steps_ == 1 || stats_.steps % flight_steps_ != 0) return;
+  double v_max = 0, a_max = liquid_.buoyant_weight / m_trans_;
+  for (std::size_t g = 0; g < bodies_.size(); ++g) {
+    const Body& b = bodies_[g];
+    if (b.asleep) continue;
+    v_max = std::max(v_max, b.v.norm() + omega(b).norm() * rotation_reach_);
+    a_max = std::max(a_max, force_[g].norm() / m_trans_);
+  }
+  const double span = flight_steps_ * dt_;
+  flight_reach_ = 2 * (2 * v_max * span + a_max * span * span);
+  classify_ = flight_reach_ < 0.5 * skin_;
+}
+
+bool System::near_walls(std::size_t g, double reach) const {
+  const Body& A = bodies_[g];
+  const auto& L = case_.domain_m;
+  const double Rb = tmpl_.bounding_radius + reach;
+  const bool lateral = !periodic_ && (A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb);
+  if (A.x.z() >= Rb && !lateral) return false;
+  // A cluster's radius bounds its spheres' surfaces (wall_forces' test).
+  const Matrix3d& R = rot_[g];
+  for (const auto& cl : tmpl_.clusters) {
+    const Vector3d cc = A.x + R * cl.centre;
+    const double r = cl.radius + reach;
+    if (cc.z() < r) return true;
+    if (!periodic_ && (cc.x() < r || cc.x() > L[0] - r || cc.y() < r || cc.y() > L[1] - r)) return true;
+  }
+  return false;
+}
+
+// m dv/dt = F + beta (u - v) with beta and u frozen at the flight's start, as liquid_step freezes
+// them over one step, solved exactly for velocity and position; the dry model's background drag
+// is the same equation with beta = m / drag_time_s. Torque-free rotation decays by the
+// rotational drag about a fixed axis (exact for the isotropic inertia of spheres, globular and
+// dendritic envelopes).
+void System::fly(std::size_t g, const Vector3d& F, double span) {
+  Body& b = bodies_[g];
+  const double I = inertia_.mean();
+  double m = mass_, beta = 0, beta_r = 0;
+  Vector3d u = Vector3d::Zero();
+  if (liquid_.on) {
+    m = liquid_.translational_mass;
+    double eps = 1;
+    if (case_.hindered) {
+      eps = slabs_.voidage(b.x.z());
+      u.z() = slabs_.liquid_velocity(b.x.z());
+    }
+    beta = drag_.beta((u - b.v).norm(), eps);
+    beta_r = liquid_.rotational_drag;
+  } else if (case_.drag_time_s > 0) {
+    beta = m / case_.drag_time_s;
+    beta_r = I / case_.drag_time_s;
+  }
+  const double z = beta * span / m, zr = beta_r * span / I;
+  const Vector3d c = (F + beta * u) / m;
+  b.x += b.v * (span * phi(z)) + c * (span * span * psi(z));
+  b.v = b.v * std::exp(-z) + c * (span * phi(z));
+  const Vector3d w = omega(b);
+  const double angle = point_grain_ ? 0.0 : w.norm() * span * phi(zr);
+  b.L *= std::exp(-zr);
+  if (angle > 0) b.q = (Quaterniond(Eigen::AngleAxisd(angle, w / w.norm())) * b.q).normalized();
+  update_active(g);  // its partners test their pairs against where it now is
+}
+
+}  // namespace grainpack::dem
