@@ -14,7 +14,8 @@
 # From the environment: N_SPHERES (dendrite contact spheres, default 527) and SPHERE_INSET
 # (default 1, inscribed; volume: docs/validation.md §10), and the speed levers of
 # docs/benchmarks.md §7, STATIC_STIFFNESS (kn d / W', default 5000) and DT_FRACTION (time step
-# over the shortest contact time, default gp_dem's 0.05). LATERAL=periodic: the bulk scene of
+# over the shortest contact time, default gp_dem's 0.05), FREE_FLIGHT_STEPS (multirate stepping,
+# default 1 = off; docs/benchmarks.md §7 measures 32). LATERAL=periodic: the bulk scene of
 # docs/validation.md §11, a 6 d x 6 d box with lateral periodic boundaries and 0.36 of the grains
 # (the same bed height), Omega the whole width.
 set -eu
@@ -76,4 +77,5 @@ vtk = false
 trace_every_s = $(awk -v t=$tmax 'BEGIN{print t/100}')
 EOT
 [ -n "${DT_FRACTION:-}" ] && echo "dt_fraction = $DT_FRACTION"
+[ -n "${FREE_FLIGHT_STEPS:-}" ] && echo "free_flight_steps = $FREE_FLIGHT_STEPS"
 true
