@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "lubrication.hpp"
 
@@ -50,36 +51,34 @@ template <bool kAll>
   int n_touch = 0;
   // Between flight boundaries a pair found far at the last one cannot touch: nothing to test.
   if (!kAll && nl.ref[k].far_until > stats_.steps) return;
-  auto overlaps = [&](int e) {
+  // Sphere pair e within `grow` of touching (grow 0: touching; coincident centres are no contact).
+  auto within = [&](int e, double grow) {
     const auto [i, j] = nl.ij[e];
-    const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] + sh - pa[i]).squaredNorm();
+    const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius + grow, d2 = (pb[j] + sh - pa[i]).squaredNorm();
     return d2 < rr * rr && d2 != 0;
   };
-  if (!kAll && classify_) {
-    // A flight boundary: also whether any sphere pair is within the reach of the coming flight.
-    bool near = false;
-    const double reach = flight_reach_;
+  auto overlaps = [&](int e) { return within(e, 0.0); };
+  // A flight boundary: also whether any sphere pair is within the reach of the coming flight.
+  // (The scan is compiled twice: the test in the loop costs the hot ordinary step ~10 %.)
+  const bool classify = !kAll && classify_;
+  bool near = false;
+  auto scan = [&](auto at_boundary) {
     for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
-      const auto [i, j] = nl.ij[e];
-      const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (pb[j] + sh - pa[i]).squaredNorm();
-      if (d2 < (rr + reach) * (rr + reach)) near = true;
-      if (d2 < rr * rr && d2 != 0) {
-        if (n_touch < kMaxPairContacts) touching[n_touch] = e;
-        ++n_touch;
-      }
-    }
-    if (near) {
-      std::atomic_ref<std::uint8_t>(near_[a]).store(1, std::memory_order_relaxed);
-      std::atomic_ref<std::uint8_t>(near_[b]).store(1, std::memory_order_relaxed);
-    } else if (skip_far_pairs_ && !point_grain_) {
-      lists_[a].ref[k].far_until = stats_.steps + flight_steps_;  // only a's thread writes a's list
-    }
-  } else {
-    for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
+      if constexpr (decltype(at_boundary)::value)
+        if (!near) near = within(e, flight_reach_);
       if (overlaps(e)) {
         if (n_touch < kMaxPairContacts) touching[n_touch] = e;
         ++n_touch;
       }
+    }
+  };
+  if (classify) scan(std::true_type{});
+  else scan(std::false_type{});
+  if (near) {
+    std::atomic_ref<std::uint8_t>(near_[a]).store(1, std::memory_order_relaxed);
+    std::atomic_ref<std::uint8_t>(near_[b]).store(1, std::memory_order_relaxed);
+  } else if (classify && skip_far_pairs_ && !point_grain_) {
+    lists_[a].ref[k].far_until = stats_.steps + flight_steps_;  // only a's thread writes a's list
   }
   if (n_touch == 0) return;
   // A pair skipped through the flight that just ended touches already: the reach bound failed.
@@ -238,14 +237,14 @@ void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ov
   const auto& L = case_.domain_m;
   // Periodic laterally: the floor is the only wall (its x, y gaps are infinite).
   const double inf = std::numeric_limits<double>::infinity();
-  const bool near_wall = A.x.z() < Rb || (!periodic_ && (A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb));
-  if (near_wall) {
+  const bool side_wall = near_side_wall(A.x, Rb);
+  if (A.x.z() < Rb || side_wall) {
     static const Vector3d normals[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
                                         Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
     const Matrix3d& R = rot_[a];
     // Only the floor within reach (periodic, or far from the side walls): a sphere's height alone
     // decides, and only those within reach of it are moved (wall spheres need not be active).
-    const bool floor_only = periodic_ || !(A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb);
+    const bool floor_only = !side_wall;
     // The touching spheres first: each wall's share of the critical damping, as between grains
     // (above), needs their count.
     struct Hit {

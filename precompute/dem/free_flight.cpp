@@ -11,12 +11,12 @@ namespace grainpack::dem {
 namespace {
 
 using Eigen::Matrix3d;
-using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 // phi(z) = (1 - e^-z) / z and psi(z) = (z - 1 + e^-z) / z^2: the velocity and position weights of
-// the exact solution of dv/dt = c - (z / span) v over span.
-double phi(double z) { return z > 1e-4 ? -std::expm1(-z) / z : 1.0 - 0.5 * z + z * z / 6; }
+// the exact solution of dv/dt = c - (z / span) v over span (psi's series where z - 1 + e^-z
+// cancels).
+const auto phi = relaxation_weight;
 double psi(double z) { return z > 1e-4 ? (z + std::expm1(-z)) / (z * z) : 0.5 - z / 6 + z * z / 24; }
 
 }  // namespace
@@ -44,19 +44,21 @@ void System::begin_flights() {
 
 bool System::near_walls(std::size_t g, double reach) const {
   const Body& A = bodies_[g];
-  const auto& L = case_.domain_m;
   const double Rb = tmpl_.bounding_radius + reach;
-  const bool lateral = !periodic_ && (A.x.x() < Rb || A.x.x() > L[0] - Rb || A.x.y() < Rb || A.x.y() > L[1] - Rb);
-  if (A.x.z() >= Rb && !lateral) return false;
+  if (A.x.z() >= Rb && !near_side_wall(A.x, Rb)) return false;
   // A cluster's radius bounds its spheres' surfaces (wall_forces' test).
   const Matrix3d& R = rot_[g];
   for (const auto& cl : tmpl_.clusters) {
     const Vector3d cc = A.x + R * cl.centre;
     const double r = cl.radius + reach;
-    if (cc.z() < r) return true;
-    if (!periodic_ && (cc.x() < r || cc.x() > L[0] - r || cc.y() < r || cc.y() > L[1] - r)) return true;
+    if (cc.z() < r || near_side_wall(cc, r)) return true;
   }
   return false;
+}
+
+bool System::near_side_wall(const Vector3d& p, double r) const {
+  const auto& L = case_.domain_m;
+  return !periodic_ && (p.x() < r || p.x() > L[0] - r || p.y() < r || p.y() > L[1] - r);
 }
 
 // m dv/dt = F + beta (u - v) with beta and u frozen at the flight's start, as liquid_step freezes
@@ -87,9 +89,8 @@ void System::fly(std::size_t g, const Vector3d& F, double span) {
   b.x += b.v * (span * phi(z)) + c * (span * span * psi(z));
   b.v = b.v * std::exp(-z) + c * (span * phi(z));
   const Vector3d w = omega(b);
-  const double angle = point_grain_ ? 0.0 : w.norm() * span * phi(zr);
+  if (!point_grain_) turn(b.q, w, w.norm() * span * phi(zr));
   b.L *= std::exp(-zr);
-  if (angle > 0) b.q = (Quaterniond(Eigen::AngleAxisd(angle, w / w.norm())) * b.q).normalized();
   update_active(g);  // its partners test their pairs against where it now is
 }
 

@@ -9,7 +9,6 @@
 namespace grainpack::dem {
 namespace {
 
-using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 }  // namespace
@@ -19,10 +18,10 @@ void System::step() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   // A fork/join costs microseconds, and far more when cores are shared: below a few thousand
   // awake contact spheres the step runs on one thread.
-  par_ = static_cast<std::int64_t>(n_awake()) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
+  // Fliers sit the step out.
   int n_flying = 0;
   for (std::ptrdiff_t g = 0; g < n; ++g) n_flying += flying_[g] = flying(static_cast<std::size_t>(g));
-  if (n_flying > 0) par_ = static_cast<std::int64_t>(n_awake() - n_flying) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
+  par_ = static_cast<std::int64_t>(n_awake() - n_flying) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
   begin_flights();
 #pragma omp parallel for schedule(static) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g)
@@ -68,19 +67,12 @@ void System::step() {
   for (std::ptrdiff_t g = 0; g < n; ++g) {
     Body& b = bodies_[g];
     if (b.asleep || flying_[g]) continue;
-    if (classify_ && !near_[g] && !near_walls(static_cast<std::size_t>(g), flight_reach_)) {
-      // Nothing can touch it before the next boundary: it flies there in one step.
+    // Nothing can touch a free grain before the next boundary: it flies there in one step.
+    const bool flies = classify_ && !near_[g] && !near_walls(static_cast<std::size_t>(g), flight_reach_);
+    if (flies) {
       fly(static_cast<std::size_t>(g), force_[g], span);
       land_step_[g] = stats_.steps + flight_steps_;
-      b.calm_steps = 0;
-      grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(omega_[g]);
-      if (!b.x.allFinite() || !b.v.allFinite() || !b.L.allFinite()) {
-#pragma omp critical
-        bad = static_cast<int>(g);
-      }
-      continue;
-    }
-    if (liquid_.on) {
+    } else if (liquid_.on) {
       liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
     } else {
       // Symplectic Euler, with the background drag applied as an exact exponential decay.
@@ -89,17 +81,16 @@ void System::step() {
       b.L = (b.L + torque_[g] * dt_) * decay;
     }
     const Vector3d w = omega(b);
-    const double angle = point_grain_ ? 0.0 : w.norm() * dt_;  // a sphere's orientation is never used
-    if (angle > 0) {
-      const Quaterniond dq(Eigen::AngleAxisd(angle, w / w.norm()));
-      b.q = (dq * b.q).normalized();
-    }
+    // A sphere's orientation is never used; a flier turned in its flight.
+    if (!flies && !point_grain_) turn(b.q, w, w.norm() * dt_);
     grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(w);
     if (!b.x.allFinite() || !b.v.allFinite() || !b.L.allFinite()) {
 #pragma omp critical
       bad = static_cast<int>(g);
     }
-    if (case_.sleep) {
+    if (flies) {
+      b.calm_steps = 0;
+    } else if (case_.sleep) {
       const bool calm = b.v.norm() < case_.sleep_speed_m_s && w.norm() * Rb < case_.sleep_speed_m_s &&
                         force_[g].norm() < case_.sleep_force_fraction * weight;
       b.calm_steps = calm ? b.calm_steps + 1 : 0;
@@ -158,7 +149,7 @@ void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
   }
   const Vector3d slip = u - b.v;
   const double beta = drag_.beta(slip.norm(), eps);
-  auto phi = [](double a) { return a > 1e-8 ? -std::expm1(-a) / a : 1.0 - 0.5 * a; };
+  const auto phi = relaxation_weight;
   b.v += (F + beta * slip) * (dt_ / m * phi(beta * dt_ / m));
   b.x += b.v * dt_;
   // Stokes torque -pi mu d^3 omega on the equivalent sphere, exact for the mean moment of inertia.

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +28,14 @@ struct Body {
   std::int32_t asleep = 0;
   std::int32_t calm_steps = 0;
 };
+
+// phi(z) = (1 - e^-z) / z: the weight of a relaxation over one step of z relaxation times (the
+// exact drag step's, and a free flight's velocity).
+inline double relaxation_weight(double z) { return z > 1e-8 ? -std::expm1(-z) / z : 1.0 - 0.5 * z; }
+// q turned by `angle` about the direction of w (left as it is for angle 0).
+inline void turn(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double angle) {
+  if (angle > 0) q = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / w.norm())) * q).normalized();
+}
 
 struct Stats {
   std::int64_t steps = 0;
@@ -152,6 +161,8 @@ class System {
   // near something, and whether flights are flown at all this time.
   void begin_flights();
   bool near_walls(std::size_t g, double reach) const;
+  // A side wall within r of point p (never, laterally periodic).
+  bool near_side_wall(const Eigen::Vector3d& p, double r) const;
   // Grain g's free motion under force F (its weight) over span_s, exact for the step's drag.
   void fly(std::size_t g, const Eigen::Vector3d& F, double span_s);
 
