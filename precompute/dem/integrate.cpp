@@ -22,6 +22,7 @@ void System::step() {
   int n_flying = 0;
   for (std::ptrdiff_t g = 0; g < n; ++g) n_flying += flying_[g] = flying(static_cast<std::size_t>(g));
   par_ = static_cast<std::int64_t>(n_awake() - n_flying) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
+  stats_.threaded_steps += par_;
   begin_flights();
 #pragma omp parallel for schedule(static) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g)

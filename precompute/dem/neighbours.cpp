@@ -3,6 +3,7 @@
 #include "system.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "template_grid.hpp"
@@ -258,7 +259,10 @@ void System::refresh_lists(bool all, double margin) {
   // Between grain-level builds: a grain that woke gets its candidates, and each awake grain's
   // pairs that moved by the skin get their sphere lists anew, alone. A flier's own lists serve
   // no one until it lands (its partners evaluate its pairs from their lists): checked then.
-  bool any = false;
+  // Each grain checks its own pairs (in parallel: every pair of every awake grain, every step).
+  int any = 0;
+  const auto mark = [&](int g) { std::atomic_ref<std::uint8_t>(need_world_[static_cast<std::size_t>(g)]).store(1, std::memory_order_relaxed); };
+#pragma omp parallel for schedule(dynamic, 16) reduction(|| : any) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
     if (bodies_[g].asleep || flying_[g]) continue;
     NeighbourList& L = lists_[g];
@@ -276,9 +280,9 @@ void System::refresh_lists(bool all, double margin) {
       if (L.ref[k].far_until > stats_.steps) continue;
       if (!pair_valid(static_cast<std::size_t>(g), L.b[k], L.ref[k], margin)) {
         re.push_back(static_cast<int>(k));
-        need_world_[g] = 1;
-        need_world_[L.b[k]] = 1;
-        any = true;
+        mark(static_cast<int>(g));
+        mark(L.b[k]);
+        any = 1;
       }
     }
   }

@@ -107,7 +107,8 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
   o["run"] = {{"steps", r.steps}, {"sim_time_s", r.sim_time}, {"wall_time_s", r.wall_time}, {"dt_s", r.dt},
               {"max_overlap_fraction", r.max_overlap_frac}, {"max_unbalanced_force_over_weight", r.max_unbalanced},
               {"mean_unbalanced_force_over_weight", r.mean_unbalanced}, {"awake_at_stop", r.awake_at_stop}, {"wakeups", r.wakeups},
-              {"list_builds", r.list_builds}, {"overlapping_sphere_pairs_evaluated", r.contact_evals}, {"resumed", r.resumed}};
+              {"list_builds", r.list_builds}, {"overlapping_sphere_pairs_evaluated", r.contact_evals}, {"resumed", r.resumed},
+              {"threaded_steps", r.threaded_steps}};  // since the last resume
   if (c.free_flight_steps > 1) {
     o["run"]["free_flight_steps"] = c.free_flight_steps;
     o["run"]["flights"] = r.flights;  // grain flights, since the last resume
@@ -370,6 +371,7 @@ RunResult run_case(const Case& c, bool quiet) {
   r.flights = sys.stats().flights;
   r.flights_cut_short = sys.stats().flights_cut_short;
   r.far_pairs_found_touching = sys.stats().far_pairs_found_touching;
+  r.threaded_steps = sys.stats().threaded_steps;
   r.contact_evals = sys.stats().contact_evals;
   r.bed_height = zmax;
   r.awake_at_stop = sys.n_awake();

@@ -25,6 +25,7 @@ struct RunResult {
          mean_unbalanced = 0;
   long long wakeups = 0, contact_evals = 0, list_builds = 0;
   long long flights = 0, flights_cut_short = 0, far_pairs_found_touching = 0;  // free_flight_steps > 1; this process only
+  long long threaded_steps = 0;  // steps whose loops ran on the OpenMP threads; this process only
   double bed_height = 0;
   int awake_at_stop = 0;  // grains still moving when the run stopped (stop_scope = omega, time limit)
   bool resumed = false;

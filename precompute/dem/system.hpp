@@ -51,6 +51,7 @@ struct Stats {
   std::int64_t flights = 0;
   std::int64_t flights_cut_short = 0;
   std::int64_t far_pairs_found_touching = 0;  // skipped pairs touching when next tested (0 when it holds)
+  std::int64_t threaded_steps = 0;            // steps whose loops ran on the threads (this process only)
 };
 
 class System {

@@ -1,0 +1,10 @@
+#!/bin/sh
+# The time step against g and run time in the no-sleep protocol: dt_fraction 0.07 and 0.10 beside
+# the default 0.05 (ff32_k5000_s?), K = 32, kn d/W' = 5000. run_dt.sh CORE CASE... (from the
+# repository root)
+core=$1; shift
+cd runs/speed/nosleep180 || exit 1
+for c in "$@"; do
+  [ -f $c.result.json ] && continue
+  OMP_NUM_THREADS=1 taskset -c $core /usr/bin/time -v ../../../build/precompute/gp_dem run $c.case --out $c 2> $c.time.txt
+done
