@@ -359,17 +359,12 @@ Vector3d System::rolling_torque(const Vector3d& w_rel, double r_eff, double f_n)
 }
 
 // The springs after a force pass: those written by it (touching pairs with an awake grain) and
-// those of pairs whose grains both sleep (no force pass saw them), sorted by key. Each grain's
-// records are sorted on their own (in parallel); their concatenation is then sorted already
-// unless a pair was keyed on a sleeping partner's index, and is merged with the sleepers' records
-// in one pass. Keys are unique, so the result is that of one sort of everything.
+// those of pairs whose grains both sleep (no force pass saw them), sorted by key. Written in grain
+// order, the step's records are sorted already (unless a pair was keyed on a sleeping or flying
+// partner's index: then everything is sorted), and are merged with the sleepers' in one pass.
+// Keys are unique, so the result is that of one sort of everything.
 void System::merge_springs() {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(springs_out_.size());
   const auto by_key = [](const Spring& x, const Spring& y) { return x.key < y.key; };
-#pragma omp parallel for schedule(dynamic, 16) if (par_)
-  for (std::ptrdiff_t g = 0; g < n; ++g)
-    if (!std::is_sorted(springs_out_[g].begin(), springs_out_[g].end(), by_key))
-      std::sort(springs_out_[g].begin(), springs_out_[g].end(), by_key);
   std::vector<Spring>& next = springs_next_;  // reused: no allocation per step
   next.clear();
   for (const auto& s : springs_) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The threads change the speed of a run, never its trajectory: every parallel loop writes only
 // its own grain's results (or sets flags), and every sum is taken in grain order afterwards.
+// Two threads are asked for whatever the processors: on one core they take turns, and the
+// comparison holds the same.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -24,7 +26,6 @@ System run_on(const Case& c, int threads, int steps) {
 // of sleeping pairs with those of the step, and pairs keyed on a sleeping partner), rebuilding
 // its sphere lists as it goes, on one thread and on two: the same grains, bit for bit.
 TEST(ThreadsTest, FrictionalBedWithSleepersIsTheSameOnOneAndTwoThreads) {
-  if (omp_get_num_procs() < 2) GTEST_SKIP() << "one processor: nothing to compare";
   Case c = test::small_dendrite_case();
   c.friction = 0.3;
   c.wall_friction = 0.3;
@@ -43,7 +44,6 @@ TEST(ThreadsTest, FrictionalBedWithSleepersIsTheSameOnOneAndTwoThreads) {
 
 // The same with multirate stepping: fliers, skipped far pairs and the boundary checks.
 TEST(ThreadsTest, MultirateBedIsTheSameOnOneAndTwoThreads) {
-  if (omp_get_num_procs() < 2) GTEST_SKIP() << "one processor: nothing to compare";
   Case c = test::small_dendrite_case();
   c.friction = 0.3;
   c.sleep = false;
