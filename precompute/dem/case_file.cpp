@@ -121,6 +121,7 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"friction", [&](const Ctx& c) { cs.friction = nonneg(c); }},
       {"tangential_stiffness_ratio", [&](const Ctx& c) { cs.tangential_stiffness_ratio = positive(c); if (cs.tangential_stiffness_ratio > 1) c.fail("must be <= 1 (the step is set by the normal stiffness)"); }},
       {"dashpot_tension", [&](const Ctx& c) { cs.dashpot_tension = boolean(c); }},
+      {"implicit_dashpot", [&](const Ctx& c) { cs.implicit_dashpot = boolean(c); }},
       {"gravity_m_s2", [&](const Ctx& c) { cs.gravity_m_s2 = nonneg(c); }},
       {"drag_time_s", [&](const Ctx& c) { cs.drag_time_s = nonneg(c); }},
       {"dt_fraction", [&](const Ctx& c) { cs.dt_fraction = positive(c); if (cs.dt_fraction > 0.5) c.fail("must be <= 0.5 (unstable beyond)"); }},
@@ -335,6 +336,7 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
       {"fill_height_m", fmt(c.fill_height_m)}, {"kn_n_m", fmt(c.kn_n_m)}, {"wall_stiffness_ratio", fmt(c.wall_stiffness_ratio)},
       {"restitution", fmt(c.restitution)}, {"friction", fmt(c.friction)},
       {"tangential_stiffness_ratio", fmt(c.tangential_stiffness_ratio)}, {"dashpot_tension", b(c.dashpot_tension)},
+      {"implicit_dashpot", b(c.implicit_dashpot)},
       {"gravity_m_s2", fmt(c.gravity_m_s2)}, {"drag_time_s", fmt(c.drag_time_s)}, {"dt_fraction", fmt(c.dt_fraction)},
       {"dt_s", fmt(c.dt_s)}, {"max_overlap_fraction", fmt(c.max_overlap_fraction)}, {"list_skin", fmt(c.list_skin)},
       {"free_flight_steps", std::to_string(c.free_flight_steps)},
@@ -357,7 +359,8 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
 // results made before they existed still match the cases they were made for.
 namespace {
 bool hash_neutral(const std::string& k, const std::string& v) {
-  return (k == "lateral" && v == "walls") || (k == "free_flight_steps" && v == "1");
+  return (k == "lateral" && v == "walls") || (k == "free_flight_steps" && v == "1") ||
+         (k == "implicit_dashpot" && v == "false");
 }
 }  // namespace
 

@@ -47,6 +47,9 @@ struct Case {
   // zero restitution at critical damping (the paper's protocol). false: force clamped at >= 0
   // (no pull; then critical damping still rebounds with e ~ 0.1).
   bool dashpot_tension = true;
+  // The contact dashpots (normal, and tangential where a spring sticks) act on the grain's
+  // velocity at the step's end, its partners' at the step's start: one 6 x 6 solve a grain.
+  bool implicit_dashpot = false;
   double gravity_m_s2 = 9.81;
   double drag_time_s = 0.05;       // background drag (the liquid): v decays as exp(-t/tau); 0 = off
   double dt_fraction = 0.05;       // time step as a fraction of the contact duration

@@ -17,12 +17,14 @@ namespace {
 // (1979)). xi: the stored displacement, already in the tangent plane; vt: the partner's
 // tangential velocity relative to this grain. Returns the force on this grain and leaves in xi
 // the displacement to store (advanced by vt dt unless only evaluating).
+// sliding: set where the force is capped (its dashpot then does not act).
 Eigen::Vector3d coulomb_spring(Eigen::Vector3d& xi, const Eigen::Vector3d& vt, double kt, double gt, double mu,
-                               double f_n, double dt, bool advance) {
+                               double f_n, double dt, bool advance, bool& sliding) {
   if (advance) xi += vt * dt;
   Eigen::Vector3d ft = kt * xi + gt * vt;
   const double cap = mu * std::max(0.0, f_n), ftn = ft.norm();
-  if (ftn > cap) {  // sliding: the spring holds just the Coulomb force
+  sliding = ftn > cap;
+  if (sliding) {  // sliding: the spring holds just the Coulomb force
     ft *= ftn > 0 ? cap / ftn : 0.0;
     xi = (ft - gt * vt) / kt;
   }
@@ -32,11 +34,36 @@ Eigen::Vector3d coulomb_spring(Eigen::Vector3d& xi, const Eigen::Vector3d& vt, d
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
+// The damping matrix, on a grain's own (v, omega), of a contact at lever arm `arm` and normal n:
+// gn along n and gt across it (0 where the spring slides), on the contact point's velocity
+// v + omega x arm = J (v, omega), J = [1, -[arm]x]: C += gn j j^T + gt (J^T J - j j^T), j = J^T n.
+// Only the lower triangle is kept (C is symmetric; the solve reads no more).
+void add_contact_damping(Matrix6d& C, const Vector3d& arm, const Vector3d& n, double gn, double gt) {
+  double j[6];
+  const Vector3d an = arm.cross(n);
+  for (int r = 0; r < 3; ++r) j[r] = n[r], j[r + 3] = an[r];
+  const double g = gn - gt;
+  for (int c = 0; c < 6; ++c)
+    for (int r = c; r < 6; ++r) C(r, c) += g * j[r] * j[c];
+  if (gt > 0) {  // gt J^T J = gt [[1, -S], [S, |arm|^2 1 - arm arm^T]], S = [arm]x
+    const double a2 = arm.squaredNorm();
+    for (int c = 0; c < 3; ++c) {
+      C(c, c) += gt;
+      for (int r = c; r < 3; ++r) C(r + 3, c + 3) += gt * ((r == c ? a2 : 0.0) - arm[r] * arm[c]);
+    }
+    // S's lower-left block: rows omega, columns v.
+    C(3, 1) -= gt * arm.z(), C(3, 2) += gt * arm.y();
+    C(4, 0) += gt * arm.z(), C(4, 2) -= gt * arm.x();
+    C(5, 0) -= gt * arm.y(), C(5, 1) += gt * arm.x();
+  }
+}
+
 }  // namespace
 
 
 template <bool kAll>
-[[gnu::always_inline]] inline void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts) {
+[[gnu::always_inline]] inline void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts,
+                                                     PairDamp* damp) {
   const NeighbourList& nl = lists_[a];
   const auto& pa = world_[a];
   const std::size_t b = static_cast<std::size_t>(nl.b[k]);
@@ -90,6 +117,10 @@ template <bool kAll>
   out.f.setZero();
   out.t_a.setZero();
   out.t_b.setZero();
+  if (damp) {
+    damp->a.setZero();
+    damp->b.setZero();
+  }
   const Body& A = bodies_[a];
   const Body& B = bodies_[b];
   const Vector3d wa = omega_[a];
@@ -131,15 +162,21 @@ template <bool kAll>
     out.t_a -= arm_a.cross(f * n);
     out.t_b += arm_b.cross(f * n);
     Vector3d xi = Vector3d::Zero();
+    bool sliding = true;
     if (case_.friction > 0) {
       if (stored) xi = a_lo ? stored->xi : Vector3d(-stored->xi);
       xi -= xi.dot(n) * n;  // keep it in the current tangent plane
       const Vector3d vrel = vb - va, vt = vrel - vrel.dot(n) * n;
       // On a: dragged along by b.
-      const Vector3d ft = coulomb_spring(xi, vt, kt_, 0.5 * gn, case_.friction, f, dt_, !kAll);
+      const Vector3d ft = coulomb_spring(xi, vt, kt_, 0.5 * gn, case_.friction, f, dt_, !kAll, sliding);
       out.f += ft;
       out.t_a += arm_a.cross(ft);
       out.t_b -= arm_b.cross(ft);
+    }
+    if (damp) {
+      const double gt = sliding ? 0.0 : 0.5 * gn;
+      add_contact_damping(damp->a, arm_a, n, gn, gt);
+      if (!B.asleep) add_contact_damping(damp->b, arm_b, n, gn, gt);
     }
     if (case_.rolling_friction > 0) {
       const Vector3d tr = rolling_torque(wa - wb, ri * rj / (ri + rj), std::max(0.0, f));
@@ -161,17 +198,20 @@ template <bool kAll>
 }
 
 template <bool kAll>
-void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, std::int64_t& n_contacts) {
+void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, std::int64_t& n_contacts, Matrix6d* damp) {
   F = Vector3d(0, 0, -liquid_.buoyant_weight);
   T = Vector3d::Zero();
+  if (damp) damp->setZero();
   PairForce pf;
+  PairDamp pd;
   for (std::size_t k = 0; k < lists_[a].b.size(); ++k) {
-    pair_force<kAll>(a, k, pf, max_ovl, n_contacts);
+    pair_force<kAll>(a, k, pf, max_ovl, n_contacts, damp ? &pd : nullptr);
     if (!pf.touch) continue;
     F += pf.f;
     T += pf.t_a;
+    if (damp) *damp += pd.a;
   }
-  wall_forces<kAll>(a, F, T, max_ovl);
+  wall_forces<kAll>(a, F, T, max_ovl, damp);
 }
 
 // Each touching pair is evaluated once, by the grain that stores its contact memory (the lower
@@ -181,19 +221,34 @@ template <bool kAll>
 void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_out, double& max_ovl, std::int64_t& n_contacts) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   pair_out_.resize(bodies_.size());
+  const bool implicit = implicit_ && !kAll;
+  if (implicit) {
+    pair_damp_.resize(bodies_.size());
+    damp_.resize(bodies_.size());
+  }
   // A flier takes no part in the steps of its flight: its partners evaluate its pairs, as a
-  // sleeper's.
-  auto moves = [&](std::size_t a) { return kAll || (!bodies_[a].asleep && !flying_[a]); };
-  auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || (!kAll && (bodies_[b].asleep || flying_[b])); };
+  // sleeper's. (idle_: a dense copy of that, read for every candidate of every grain.)
+  idle_.resize(bodies_.size());
+  for (std::ptrdiff_t g = 0; g < n; ++g) idle_[g] = !kAll && (bodies_[g].asleep || flying_[g]);
+  auto moves = [&](std::size_t a) { return !idle_[a]; };
+  auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || idle_[b]; };
+  if (reverse_version_ != candidates_version_) build_reverse_index();
+  touch_.resize(bodies_.size());
 #pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
     const std::size_t a = static_cast<std::size_t>(g);
     if (!moves(a)) continue;
     const NeighbourList& nl = lists_[a];
     pair_out_[a].resize(nl.b.size());
+    touch_[a].resize(nl.b.size());
+    if (implicit) pair_damp_[a].resize(nl.b.size());
     for (std::size_t k = 0; k < nl.b.size(); ++k) {
-      if (evaluates(a, static_cast<std::size_t>(nl.b[k]))) pair_force<kAll>(a, k, pair_out_[a][k], max_ovl, n_contacts);
-      else pair_out_[a][k].touch = false;
+      bool touch = false;
+      if (evaluates(a, static_cast<std::size_t>(nl.b[k]))) {
+        pair_force<kAll>(a, k, pair_out_[a][k], max_ovl, n_contacts, implicit ? &pair_damp_[a][k] : nullptr);
+        touch = pair_out_[a][k].touch;
+      }
+      touch_[a][k] = touch;
     }
   }
 #pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) if (par_)
@@ -204,31 +259,53 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
     Vector3d& T = T_out[a];
     F = Vector3d(0, 0, -liquid_.buoyant_weight);
     T = Vector3d::Zero();
+    Matrix6d* C = implicit ? &damp_[a] : nullptr;
+    if (C) C->setZero();
     const NeighbourList& nl = lists_[a];
+    const std::uint8_t* touch = touch_[a].data();
+    const int* reverse = reverse_[a].data();
     for (std::size_t k = 0; k < nl.b.size(); ++k) {
       const std::size_t b = static_cast<std::size_t>(nl.b[k]);
       if (evaluates(a, b)) {
-        if (!pair_out_[a][k].touch) continue;
+        if (!touch[k]) continue;
         F += pair_out_[a][k].f;
         T += pair_out_[a][k].t_a;
+        if (C) *C += pair_damp_[a][k].a;
         continue;
       }
       // The partner evaluated it, if a is among its candidates (otherwise, both lists being
       // valid, nothing of the pair touches).
-      const auto& lb = lists_[b].b;
-      const auto it = std::lower_bound(lb.begin(), lb.end(), static_cast<int>(a));
-      if (it == lb.end() || *it != static_cast<int>(a)) continue;
-      const PairForce& pf = pair_out_[b][static_cast<std::size_t>(it - lb.begin())];
-      if (!pf.touch) continue;
+      const int kb = reverse[k];
+      if (kb < 0 || !touch_[b][static_cast<std::size_t>(kb)]) continue;
+      const PairForce& pf = pair_out_[b][static_cast<std::size_t>(kb)];
       F -= pf.f;
       T += pf.t_b;
+      if (C) *C += pair_damp_[b][static_cast<std::size_t>(kb)].b;
     }
-    wall_forces<kAll>(a, F, T, max_ovl);
+    wall_forces<kAll>(a, F, T, max_ovl, C);
   }
 }
 
+// For each grain's candidate k, its own index in that candidate's list (-1: a is not among the
+// candidate's candidates), rebuilt whenever a candidate list changed.
+void System::build_reverse_index() {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
+  reverse_.resize(bodies_.size());
+#pragma omp parallel for schedule(dynamic, 16) if (par_)
+  for (std::ptrdiff_t g = 0; g < n; ++g) {
+    const auto& la = lists_[g].b;
+    reverse_[g].resize(la.size());
+    for (std::size_t k = 0; k < la.size(); ++k) {
+      const auto& lb = lists_[static_cast<std::size_t>(la[k])].b;
+      const auto it = std::lower_bound(lb.begin(), lb.end(), static_cast<int>(g));
+      reverse_[g][k] = it != lb.end() && *it == static_cast<int>(g) ? static_cast<int>(it - lb.begin()) : -1;
+    }
+  }
+  reverse_version_ = candidates_version_;
+}
+
 template <bool kAll>
-void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl) {
+void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, Matrix6d* damp) {
   const Body& A = bodies_[a];
   const Vector3d wa = omega_[a];
   const double Rb = tmpl_.bounding_radius;
@@ -299,16 +376,18 @@ void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ov
       F += f * normals[w];
       T += arm.cross(f * normals[w]);
       Vector3d xi = Vector3d::Zero();
+      bool sliding = true;
       if (case_.wall_friction > 0) {
         // As between grains, the wall standing still: the grain's contact point slides.
         const Vector3d& nw = normals[w];
         if (stored) xi = stored->xi - stored->xi.dot(nw) * nw;
         const Vector3d vt = -(vc - vn * nw);  // the wall relative to the grain
         const double ktw = case_.tangential_stiffness_ratio * kw_;
-        const Vector3d ft = coulomb_spring(xi, vt, ktw, 0.5 * gn, case_.wall_friction, f, dt_, !kAll);
+        const Vector3d ft = coulomb_spring(xi, vt, ktw, 0.5 * gn, case_.wall_friction, f, dt_, !kAll, sliding);
         F += ft;
         T += arm.cross(ft);
       }
+      if (damp) add_contact_damping(*damp, arm, normals[w], gn, sliding ? 0.0 : 0.5 * gn);
       if (case_.rolling_friction > 0) T += rolling_torque(wa, r, std::max(0.0, f));
       if (memory_ && !kAll) springs_out_[a].push_back({key, xi, zeta});
       max_ovl = std::max(max_ovl, delta / r);
@@ -323,8 +402,8 @@ void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ov
   }
 }
 
-template void System::forces_on<true>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&);
-template void System::forces_on<false>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&);
+template void System::forces_on<true>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&, Matrix6d*);
+template void System::forces_on<false>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&, Matrix6d*);
 template void System::step_forces<true>(std::vector<Vector3d>&, std::vector<Vector3d>&, double&, std::int64_t&);
 template void System::step_forces<false>(std::vector<Vector3d>&, std::vector<Vector3d>&, double&, std::int64_t&);
 

@@ -33,11 +33,13 @@ void System::step() {
   refresh_lists(false, classify_ ? flight_reach_ : 0.0);
   double max_ovl = stats_.max_overlap_frac;
   std::int64_t contacts = 0;
+  if (implicit_) damp_.resize(bodies_.size());
   if (point_grain_) {
     // One sphere a grain: a pair is one distance, cheaper evaluated from both sides than shared.
 #pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : contacts) if (par_)
     for (std::ptrdiff_t g = 0; g < n; ++g)
-      if (!bodies_[g].asleep) forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts);
+      if (!bodies_[g].asleep)
+        forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts, implicit_ ? &damp_[g] : nullptr);
   } else {
     step_forces<false>(force_, torque_, max_ovl, contacts);
   }
@@ -75,6 +77,12 @@ void System::step() {
       land_step_[g] = stats_.steps + flight_steps_;
     } else if (liquid_.on) {
       liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
+    } else if (implicit_ && damp_[g].trace() > 0) {
+      Vector3d dv, dL;
+      implicit_damped_change(static_cast<std::size_t>(g), force_[g], torque_[g], mass_, 1.0, 1.0, dv, dL);
+      b.v = (b.v + dv) * decay;
+      b.x += b.v * dt_;
+      b.L = (b.L + dL) * decay;
     } else {
       // Symplectic Euler, with the background drag applied as an exact exponential decay.
       b.v = (b.v + force_[g] * (dt_ / mass_)) * decay;
@@ -151,11 +159,62 @@ void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
   const Vector3d slip = u - b.v;
   const double beta = drag_.beta(slip.norm(), eps);
   const auto phi = relaxation_weight;
-  b.v += (F + beta * slip) * (dt_ / m * phi(beta * dt_ / m));
-  b.x += b.v * dt_;
   // Stokes torque -pi mu d^3 omega on the equivalent sphere, exact for the mean moment of inertia.
   const double I = inertia_.mean(), beta_r = liquid_.rotational_drag;
+  if (implicit_ && damp_[g].trace() > 0) {
+    Vector3d dv, dL;
+    implicit_damped_change(g, F + beta * slip, T - beta_r * omega_[g], m, phi(beta * dt_ / m), phi(beta_r * dt_ / I), dv, dL);
+    b.v += dv;
+    b.x += b.v * dt_;
+    b.L += dL;
+    return;
+  }
+  b.v += (F + beta * slip) * (dt_ / m * phi(beta * dt_ / m));
+  b.x += b.v * dt_;
   b.L += (T - beta_r * omega_[g]) * (dt_ * phi(beta_r * dt_ / I));
+}
+
+// With phi = 1 and C = 0 this is the explicit step: dv = F dt / m, dL = T dt. The partners'
+// dashpots stay at their step-start velocities (each grain solves alone): for two grains in
+// contact their relative velocity then decays by (1 - a) / (1 + a) a step, a = dt g_n / m_eff,
+// stable at any damping, where the explicit dashpot's 1 - 2a is not beyond a = 1.
+namespace {
+// Solves A x = b for a symmetric positive definite 6 x 6 A given by its lower triangle
+// (Cholesky, A overwritten; b becomes x). Fixed sizes: the compiler unrolls it.
+void solve_spd6(Matrix6d& A, double b[6]) {
+  for (int c = 0; c < 6; ++c) {
+    double d = A(c, c);
+    for (int k = 0; k < c; ++k) d -= A(c, k) * A(c, k);
+    d = std::sqrt(d);
+    A(c, c) = d;
+    for (int r = c + 1; r < 6; ++r) {
+      double v = A(r, c);
+      for (int k = 0; k < c; ++k) v -= A(r, k) * A(c, k);
+      A(r, c) = v / d;
+    }
+  }
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < r; ++k) b[r] -= A(r, k) * b[k];
+    b[r] /= A(r, r);
+  }
+  for (int r = 5; r >= 0; --r) {
+    for (int k = r + 1; k < 6; ++k) b[r] -= A(k, r) * b[k];
+    b[r] /= A(r, r);
+  }
+}
+}  // namespace
+
+void System::implicit_damped_change(std::size_t g, const Vector3d& F, const Vector3d& T, double m, double phi_t,
+                                    double phi_r, Vector3d& dv, Vector3d& dL) const {
+  const Eigen::Matrix3d I_world = isotropic_ ? Eigen::Matrix3d(Eigen::Matrix3d::Identity() * inertia_.x())
+                                             : Eigen::Matrix3d(inv_inertia_world_[g].inverse());
+  Matrix6d A = dt_ * damp_[g];  // lower triangle
+  A.topLeftCorner<3, 3>().diagonal().array() += m / phi_t;
+  A.bottomRightCorner<3, 3>() += I_world / phi_r;
+  double x[6] = {F.x() * dt_, F.y() * dt_, F.z() * dt_, T.x() * dt_, T.y() * dt_, T.z() * dt_};
+  solve_spd6(A, x);
+  dv = Vector3d(x[0], x[1], x[2]);
+  dL = I_world * Vector3d(x[3], x[4], x[5]);
 }
 
 }  // namespace grainpack::dem

@@ -240,6 +240,7 @@ void System::rebuild_grain_lists(bool all, double margin) {
     has_list_[a] = 1;
   }
   ++stats_.list_builds;
+  ++candidates_version_;
   collect_active();
 }
 
@@ -260,15 +261,16 @@ void System::refresh_lists(bool all, double margin) {
   // pairs that moved by the skin get their sphere lists anew, alone. A flier's own lists serve
   // no one until it lands (its partners evaluate its pairs from their lists): checked then.
   // Each grain checks its own pairs (in parallel: every pair of every awake grain, every step).
-  int any = 0;
+  int any = 0, new_candidates = 0;
   const auto mark = [&](int g) { std::atomic_ref<std::uint8_t>(need_world_[static_cast<std::size_t>(g)]).store(1, std::memory_order_relaxed); };
-#pragma omp parallel for schedule(dynamic, 16) reduction(|| : any) if (par_)
+#pragma omp parallel for schedule(dynamic, 16) reduction(|| : any, new_candidates) if (par_)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
     if (bodies_[g].asleep || flying_[g]) continue;
     NeighbourList& L = lists_[g];
     if (!has_list_[g]) {
       find_candidates(static_cast<std::size_t>(g), L);
       has_list_[g] = 1;
+      new_candidates = 1;
     } else if (point_grain_) {
       continue;  // its pairs live as long as its candidates
     }
@@ -286,6 +288,7 @@ void System::refresh_lists(bool all, double margin) {
       }
     }
   }
+  if (new_candidates) ++candidates_version_;
   if (!any) return;
   const bool par = par_;
 #pragma omp parallel for schedule(static) if (par)

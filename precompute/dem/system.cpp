@@ -59,6 +59,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
                              " s) or use dt_fraction");
   kt_ = case_.tangential_stiffness_ratio * kn_;
   flight_steps_ = case_.free_flight_steps;
+  implicit_ = case_.implicit_dashpot;
   if (liquid_.on) {
     drag_ = DragModel{drag_law_from(case_.drag_law), case_.hindered, liquid_.rho_f, liquid_.mu, liquid_.d};
     lubrication_ = case_.lubrication == "legendre";
@@ -200,6 +201,7 @@ void System::reset_derived() {
   force_.assign(n, Vector3d::Zero());
   torque_.assign(n, Vector3d::Zero());
   lists_.assign(n, {});
+  ++candidates_version_;
   x_ref_.assign(n, Vector3d::Zero());
   has_list_.assign(n, 0);
   need_world_.assign(n, 0);

@@ -20,6 +20,8 @@
 
 namespace grainpack::dem {
 
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
 struct Body {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();  // centre of mass, m
   Eigen::Vector3d v = Eigen::Vector3d::Zero();  // m/s
@@ -138,14 +140,21 @@ class System {
     bool touch = false;
   };
   // kAll: evaluate only (equilibrium checks); otherwise advance and store the contact memory.
+  // implicit_dashpot: the damping matrices of the pair's dashpots on each grain's own (v, omega),
+  // C_a and C_b (PairDamp; damp null otherwise).
+  struct PairDamp {
+    Matrix6d a, b;
+  };
   template <bool kAll>
-  void pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts);
+  void pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts,
+                  PairDamp* damp = nullptr);
+  // damp: adds the walls' dashpots on a's own (v, omega) (implicit_dashpot).
   template <bool kAll>
-  void wall_forces(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl);
+  void wall_forces(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl, Matrix6d* damp = nullptr);
   // Every contact force on grain a, each pair from a's side (point grains' steps; a check).
   template <bool kAll>
   void forces_on(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl,
-                 std::int64_t& n_contacts);
+                 std::int64_t& n_contacts, Matrix6d* damp = nullptr);
   // Every grain's force and torque, each touching pair evaluated once. kAll: every grain, evaluate
   // only (equilibrium checks); otherwise the awake ones, advancing the contact memory (a step).
   template <bool kAll>
@@ -158,6 +167,12 @@ class System {
   // force f_n, for relative angular velocity w_rel (its own minus the partner's).
   Eigen::Vector3d rolling_torque(const Eigen::Vector3d& w_rel, double r_eff, double f_n) const;
   void liquid_step(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T);
+  // implicit_dashpot: grain g's changes of velocity and of angular momentum over the step, from
+  // the step's explicit force and torque (its dashpots at the step's start velocities) and the
+  // drag's step weights phi_t, phi_r (1 without a liquid): solves (M / phi + dt C_g) dV = dt G,
+  // M = diag(m, I_world), C_g its dashpots' matrix, so that they act at the step's end velocity.
+  void implicit_damped_change(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T, double m,
+                              double phi_t, double phi_r, Eigen::Vector3d& dv, Eigen::Vector3d& dL) const;
   // Multirate (free_flight.cpp). At a flight boundary: the reach within which a grain counts as
   // near something, and whether flights are flown at all this time.
   void begin_flights();
@@ -195,6 +210,16 @@ class System {
   std::vector<std::uint8_t> wake_flag_;
   std::vector<Eigen::Vector3d> force_, torque_;
   std::vector<std::vector<PairForce>> pair_out_;  // scratch: per grain and candidate, step_forces' pairs
+  std::vector<std::vector<std::uint8_t>> touch_;  // scratch: as pair_out_, its touch flags, dense
+  std::vector<std::uint8_t> idle_;                // scratch: per grain, asleep or flying this step
+  // Per grain and candidate: the grain's index in the candidate's list (-1: not in it), valid
+  // while reverse_version_ == candidates_version_ (which every change of a candidate list bumps).
+  std::vector<std::vector<int>> reverse_;
+  std::uint64_t candidates_version_ = 0, reverse_version_ = ~std::uint64_t{0};
+  void build_reverse_index();
+  bool implicit_ = false;                          // implicit_dashpot
+  std::vector<std::vector<PairDamp>> pair_damp_;   // scratch (implicit_): as pair_out_
+  std::vector<Matrix6d> damp_;                     // scratch (implicit_): per grain, its dashpots' C
   // Two levels of lists. Per grain, its candidate neighbours: grains whose centres were within
   // 2 bounding radii + skin at the last grain-level build (x_ref_), valid while no centre has
   // moved skin/2 relative to the mean. Per candidate pair, its sphere pairs closer than

@@ -57,5 +57,20 @@ TEST(ThreadsTest, MultirateBedIsTheSameOnOneAndTwoThreads) {
   EXPECT_EQ(one.stats().flights, two.stats().flights);
 }
 
+// The implicit dashpots: each grain's damping matrix summed in its list's order, whatever the threads.
+TEST(ThreadsTest, ImplicitDashpotBedIsTheSameOnOneAndTwoThreads) {
+  Case c = test::small_dendrite_case();
+  c.friction = 0.3;
+  c.sleep = false;
+  c.implicit_dashpot = true;
+  c.dt_fraction = 0.2;
+  const int steps = 6000;
+  const System one = run_on(c, 1, steps), two = run_on(c, 2, steps);
+  ASSERT_GT(two.stats().threaded_steps, steps / 4) << "the threaded loops hardly ran";
+  ASSERT_GT(two.stats().contact_evals, 0);
+  test::expect_same_grains(one, two);
+  EXPECT_EQ(one.stats().contact_evals, two.stats().contact_evals);
+}
+
 }  // namespace
 }  // namespace grainpack::dem
