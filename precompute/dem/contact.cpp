@@ -221,11 +221,8 @@ template <bool kAll>
 void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_out, double& max_ovl, std::int64_t& n_contacts) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   pair_out_.resize(bodies_.size());
-  const bool implicit = implicit_ && !kAll;
-  if (implicit) {
-    pair_damp_.resize(bodies_.size());
-    damp_.resize(bodies_.size());
-  }
+  const bool implicit = implicit_ && !kAll;  // damp_ is sized by step()
+  if (implicit) pair_damp_.resize(bodies_.size());
   // A flier takes no part in the steps of its flight: its partners evaluate its pairs, as a
   // sleeper's. (idle_: a dense copy of that, read for every candidate of every grain.)
   idle_.resize(bodies_.size());

@@ -77,7 +77,7 @@ void System::step() {
       land_step_[g] = stats_.steps + flight_steps_;
     } else if (liquid_.on) {
       liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
-    } else if (implicit_ && damp_[g].trace() > 0) {
+    } else if (damped(static_cast<std::size_t>(g))) {
       Vector3d dv, dL;
       implicit_damped_change(static_cast<std::size_t>(g), force_[g], torque_[g], mass_, 1.0, 1.0, dv, dL);
       b.v = (b.v + dv) * decay;
@@ -161,7 +161,7 @@ void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
   const auto phi = relaxation_weight;
   // Stokes torque -pi mu d^3 omega on the equivalent sphere, exact for the mean moment of inertia.
   const double I = inertia_.mean(), beta_r = liquid_.rotational_drag;
-  if (implicit_ && damp_[g].trace() > 0) {
+  if (damped(g)) {
     Vector3d dv, dL;
     implicit_damped_change(g, F + beta * slip, T - beta_r * omega_[g], m, phi(beta * dt_ / m), phi(beta_r * dt_ / I), dv, dL);
     b.v += dv;
@@ -174,10 +174,6 @@ void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
   b.L += (T - beta_r * omega_[g]) * (dt_ * phi(beta_r * dt_ / I));
 }
 
-// With phi = 1 and C = 0 this is the explicit step: dv = F dt / m, dL = T dt. The partners'
-// dashpots stay at their step-start velocities (each grain solves alone): for two grains in
-// contact their relative velocity then decays by (1 - a) / (1 + a) a step, a = dt g_n / m_eff,
-// stable at any damping, where the explicit dashpot's 1 - 2a is not beyond a = 1.
 namespace {
 // Solves A x = b for a symmetric positive definite 6 x 6 A given by its lower triangle
 // (Cholesky, A overwritten; b becomes x). Fixed sizes: the compiler unrolls it.
@@ -204,6 +200,10 @@ void solve_spd6(Matrix6d& A, double b[6]) {
 }
 }  // namespace
 
+// With phi = 1 and C = 0 this is the explicit step: dv = F dt / m, dL = T dt. The partners'
+// dashpots stay at their step-start velocities (each grain solves alone): for two grains in
+// contact their relative velocity then decays by (1 - a) / (1 + a) a step, a = dt g_n / m_eff,
+// stable at any damping, where the explicit dashpot's 1 - 2a is not beyond a = 1.
 void System::implicit_damped_change(std::size_t g, const Vector3d& F, const Vector3d& T, double m, double phi_t,
                                     double phi_r, Vector3d& dv, Vector3d& dL) const {
   const Eigen::Matrix3d I_world = isotropic_ ? Eigen::Matrix3d(Eigen::Matrix3d::Identity() * inertia_.x())

@@ -173,6 +173,8 @@ class System {
   // M = diag(m, I_world), C_g its dashpots' matrix, so that they act at the step's end velocity.
   void implicit_damped_change(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T, double m,
                               double phi_t, double phi_r, Eigen::Vector3d& dv, Eigen::Vector3d& dL) const;
+  // implicit_dashpot and some contact damps grain g this step (else its step is the explicit one).
+  bool damped(std::size_t g) const { return implicit_ && damp_[g].trace() > 0; }
   // Multirate (free_flight.cpp). At a flight boundary: the reach within which a grain counts as
   // near something, and whether flights are flown at all this time.
   void begin_flights();

@@ -2,7 +2,7 @@
 // implicit_dashpot: each grain's dashpots act on its own velocity at the step's end. Proved here:
 // it is the same contact law (it converges to the damped oscillator's exact motion as the explicit
 // step does, and rests where the springs balance the weight), and it stays stable where the
-// explicit dashpot does not (a sphere held by twelve critically damped contacts).
+// explicit dashpot does not (a frictional bed at 0.3 t_c).
 #include <gtest/gtest.h>
 
 #include <cmath>
