@@ -231,9 +231,9 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
   auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || idle_[b]; };
   if (reverse_version_ != candidates_version_) build_reverse_index();
   touch_.resize(bodies_.size());
-#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
-    const std::size_t a = static_cast<std::size_t>(g);
+#pragma omp parallel for schedule(static) reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const std::size_t a = static_cast<std::size_t>(order_[i]);
     if (!moves(a)) continue;
     const NeighbourList& nl = lists_[a];
     pair_out_[a].resize(nl.b.size());
@@ -248,9 +248,9 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
       touch_[a][k] = touch;
     }
   }
-#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) if (par_)
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
-    const std::size_t a = static_cast<std::size_t>(g);
+#pragma omp parallel for schedule(static) reduction(max : max_ovl) if (par_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const std::size_t a = static_cast<std::size_t>(order_[i]);
     if (!moves(a)) continue;
     Vector3d& F = F_out[a];
     Vector3d& T = T_out[a];

@@ -25,21 +25,25 @@ void System::step() {
   stats_.threaded_steps += par_;
   begin_flights();
 #pragma omp parallel for schedule(static) if (par_)
-  for (std::ptrdiff_t g = 0; g < n; ++g)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const std::ptrdiff_t g = order_[i];
     if (!bodies_[g].asleep && !flying_[g]) {
       if (move_every_sphere_) update_world(static_cast<std::size_t>(g));
       else update_active(static_cast<std::size_t>(g));
     }
+  }
   refresh_lists(false, classify_ ? flight_reach_ : 0.0);
   double max_ovl = stats_.max_overlap_frac;
   std::int64_t contacts = 0;
   if (implicit_) damp_.resize(bodies_.size());
   if (point_grain_) {
     // One sphere a grain: a pair is one distance, cheaper evaluated from both sides than shared.
-#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_ovl) reduction(+ : contacts) if (par_)
-    for (std::ptrdiff_t g = 0; g < n; ++g)
+#pragma omp parallel for schedule(static) reduction(max : max_ovl) reduction(+ : contacts) if (par_)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const std::ptrdiff_t g = order_[i];
       if (!bodies_[g].asleep)
         forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts, implicit_ ? &damp_[g] : nullptr);
+    }
   } else {
     step_forces<false>(force_, torque_, max_ovl, contacts);
   }
@@ -67,7 +71,8 @@ void System::step() {
   grain_ke_.resize(bodies_.size());
   const double span = flight_steps_ * dt_;
 #pragma omp parallel for schedule(static) if (par_)
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const std::ptrdiff_t g = order_[i];
     Body& b = bodies_[g];
     if (b.asleep || flying_[g]) continue;
     // Nothing can touch a free grain before the next boundary: it flies there in one step.

@@ -45,6 +45,20 @@ std::vector<int> System::neighbours(std::size_t g) const {
 }
 
 
+// The threads' grains (order_): sorted by lateral position x (wrapped into the box when
+// periodic), ties by index, so that OpenMP's static schedule gives each thread one slab.
+void System::order_by_x() {
+  const double lx = case_.domain_m[0];
+  std::vector<std::pair<double, int>> key(bodies_.size());
+  for (std::size_t g = 0; g < bodies_.size(); ++g) {
+    double x = bodies_[g].x.x();
+    if (periodic_) x -= lx * std::floor(x / lx);
+    key[g] = {x, static_cast<int>(g)};
+  }
+  std::sort(key.begin(), key.end());
+  for (std::size_t i = 0; i < key.size(); ++i) order_[i] = key[i].second;
+}
+
 void System::build_cells() {
   const auto& L = case_.domain_m;
   // Grains may protrude above the domain top while settling starts, so the top cell row is open.
@@ -202,6 +216,7 @@ void System::rebuild_grain_lists(bool all, double margin) {
       update_clusters(static_cast<std::size_t>(g));
     }
   for (std::ptrdiff_t g = 0; g < n; ++g) x_ref_[g] = bodies_[g].x;
+  order_by_x();
   build_cells();
 #pragma omp parallel for schedule(dynamic, 8) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g) {
@@ -263,8 +278,9 @@ void System::refresh_lists(bool all, double margin) {
   // Each grain checks its own pairs (in parallel: every pair of every awake grain, every step).
   int any = 0, new_candidates = 0;
   const auto mark = [&](int g) { std::atomic_ref<std::uint8_t>(need_world_[static_cast<std::size_t>(g)]).store(1, std::memory_order_relaxed); };
-#pragma omp parallel for schedule(dynamic, 16) reduction(|| : any, new_candidates) if (par_)
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
+#pragma omp parallel for schedule(static) reduction(|| : any, new_candidates) if (par_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const std::ptrdiff_t g = order_[i];
     if (bodies_[g].asleep || flying_[g]) continue;
     NeighbourList& L = lists_[g];
     if (!has_list_[g]) {

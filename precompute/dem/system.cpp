@@ -203,6 +203,8 @@ void System::reset_derived() {
   lists_.assign(n, {});
   ++candidates_version_;
   x_ref_.assign(n, Vector3d::Zero());
+  order_.resize(n);
+  for (std::size_t g = 0; g < n; ++g) order_[g] = static_cast<int>(g);
   has_list_.assign(n, 0);
   need_world_.assign(n, 0);
   rebuilt_.assign(n, {});
