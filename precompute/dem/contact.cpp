@@ -2,6 +2,8 @@
 // DEM contact forces: normal spring-dashpot with impact damping, Coulomb friction, rolling resistance, semirigid walls, and the contact records.
 #include "system.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -231,55 +233,65 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
   auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || idle_[b]; };
   if (reverse_version_ != candidates_version_) build_reverse_index();
   touch_.resize(bodies_.size());
-#pragma omp parallel for schedule(static) reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const std::size_t a = static_cast<std::size_t>(order_[i]);
-    if (!moves(a)) continue;
-    const NeighbourList& nl = lists_[a];
-    pair_out_[a].resize(nl.b.size());
-    touch_[a].resize(nl.b.size());
-    if (implicit) pair_damp_[a].resize(nl.b.size());
-    for (std::size_t k = 0; k < nl.b.size(); ++k) {
-      bool touch = false;
-      if (evaluates(a, static_cast<std::size_t>(nl.b[k]))) {
-        pair_force<kAll>(a, k, pair_out_[a][k], max_ovl, n_contacts, implicit ? &pair_damp_[a][k] : nullptr);
-        touch = pair_out_[a][k].touch;
+#pragma omp parallel reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
+  {
+    const auto [lo, hi] = owned_range();
+    const double t0 = omp_get_wtime();
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {
+      const std::size_t a = static_cast<std::size_t>(order_[i]);
+      if (!moves(a)) continue;
+      const NeighbourList& nl = lists_[a];
+      pair_out_[a].resize(nl.b.size());
+      touch_[a].resize(nl.b.size());
+      if (implicit) pair_damp_[a].resize(nl.b.size());
+      for (std::size_t k = 0; k < nl.b.size(); ++k) {
+        bool touch = false;
+        if (evaluates(a, static_cast<std::size_t>(nl.b[k]))) {
+          pair_force<kAll>(a, k, pair_out_[a][k], max_ovl, n_contacts, implicit ? &pair_damp_[a][k] : nullptr);
+          touch = pair_out_[a][k].touch;
+        }
+        touch_[a][k] = touch;
       }
-      touch_[a][k] = touch;
     }
+    add_busy(t0);
   }
-#pragma omp parallel for schedule(static) reduction(max : max_ovl) if (par_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const std::size_t a = static_cast<std::size_t>(order_[i]);
-    if (!moves(a)) continue;
-    Vector3d& F = F_out[a];
-    Vector3d& T = T_out[a];
-    F = Vector3d(0, 0, -liquid_.buoyant_weight);
-    T = Vector3d::Zero();
-    Matrix6d* C = implicit ? &damp_[a] : nullptr;
-    if (C) C->setZero();
-    const NeighbourList& nl = lists_[a];
-    const std::uint8_t* touch = touch_[a].data();
-    const int* reverse = reverse_[a].data();
-    for (std::size_t k = 0; k < nl.b.size(); ++k) {
-      const std::size_t b = static_cast<std::size_t>(nl.b[k]);
-      if (evaluates(a, b)) {
-        if (!touch[k]) continue;
-        F += pair_out_[a][k].f;
-        T += pair_out_[a][k].t_a;
-        if (C) *C += pair_damp_[a][k].a;
-        continue;
+#pragma omp parallel reduction(max : max_ovl) if (par_)
+  {
+    const auto [lo, hi] = owned_range();
+    const double t0 = omp_get_wtime();
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {
+      const std::size_t a = static_cast<std::size_t>(order_[i]);
+      if (!moves(a)) continue;
+      Vector3d& F = F_out[a];
+      Vector3d& T = T_out[a];
+      F = Vector3d(0, 0, -liquid_.buoyant_weight);
+      T = Vector3d::Zero();
+      Matrix6d* C = implicit ? &damp_[a] : nullptr;
+      if (C) C->setZero();
+      const NeighbourList& nl = lists_[a];
+      const std::uint8_t* touch = touch_[a].data();
+      const int* reverse = reverse_[a].data();
+      for (std::size_t k = 0; k < nl.b.size(); ++k) {
+        const std::size_t b = static_cast<std::size_t>(nl.b[k]);
+        if (evaluates(a, b)) {
+          if (!touch[k]) continue;
+          F += pair_out_[a][k].f;
+          T += pair_out_[a][k].t_a;
+          if (C) *C += pair_damp_[a][k].a;
+          continue;
+        }
+        // The partner evaluated it, if a is among its candidates (otherwise, both lists being
+        // valid, nothing of the pair touches).
+        const int kb = reverse[k];
+        if (kb < 0 || !touch_[b][static_cast<std::size_t>(kb)]) continue;
+        const PairForce& pf = pair_out_[b][static_cast<std::size_t>(kb)];
+        F -= pf.f;
+        T += pf.t_b;
+        if (C) *C += pair_damp_[b][static_cast<std::size_t>(kb)].b;
       }
-      // The partner evaluated it, if a is among its candidates (otherwise, both lists being
-      // valid, nothing of the pair touches).
-      const int kb = reverse[k];
-      if (kb < 0 || !touch_[b][static_cast<std::size_t>(kb)]) continue;
-      const PairForce& pf = pair_out_[b][static_cast<std::size_t>(kb)];
-      F -= pf.f;
-      T += pf.t_b;
-      if (C) *C += pair_damp_[b][static_cast<std::size_t>(kb)].b;
+      wall_forces<kAll>(a, F, T, max_ovl, C);
     }
-    wall_forces<kAll>(a, F, T, max_ovl, C);
+    add_busy(t0);
   }
 }
 

@@ -2,6 +2,8 @@
 // DEM time step: forces, overlap guard, the dry or the liquid integrator, sleeping and waking.
 #include "system.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -24,13 +26,18 @@ void System::step() {
   par_ = static_cast<std::int64_t>(n_awake() - n_flying) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
   stats_.threaded_steps += par_;
   begin_flights();
-#pragma omp parallel for schedule(static) if (par_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const std::ptrdiff_t g = order_[i];
-    if (!bodies_[g].asleep && !flying_[g]) {
-      if (move_every_sphere_) update_world(static_cast<std::size_t>(g));
-      else update_active(static_cast<std::size_t>(g));
+#pragma omp parallel if (par_)
+  {
+    const auto [lo, hi] = owned_range();
+    const double t0 = omp_get_wtime();
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {
+      const std::ptrdiff_t g = order_[i];
+      if (!bodies_[g].asleep && !flying_[g]) {
+        if (move_every_sphere_) update_world(static_cast<std::size_t>(g));
+        else update_active(static_cast<std::size_t>(g));
+      }
     }
+    add_busy(t0);
   }
   refresh_lists(false, classify_ ? flight_reach_ : 0.0);
   double max_ovl = stats_.max_overlap_frac;
@@ -38,11 +45,16 @@ void System::step() {
   if (implicit_) damp_.resize(bodies_.size());
   if (point_grain_) {
     // One sphere a grain: a pair is one distance, cheaper evaluated from both sides than shared.
-#pragma omp parallel for schedule(static) reduction(max : max_ovl) reduction(+ : contacts) if (par_)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const std::ptrdiff_t g = order_[i];
-      if (!bodies_[g].asleep)
-        forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts, implicit_ ? &damp_[g] : nullptr);
+#pragma omp parallel reduction(max : max_ovl) reduction(+ : contacts) if (par_)
+    {
+      const auto [lo, hi] = owned_range();
+      const double t0 = omp_get_wtime();
+      for (std::ptrdiff_t i = lo; i < hi; ++i) {
+        const std::ptrdiff_t g = order_[i];
+        if (!bodies_[g].asleep)
+          forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts, implicit_ ? &damp_[g] : nullptr);
+      }
+      add_busy(t0);
     }
   } else {
     step_forces<false>(force_, torque_, max_ovl, contacts);
@@ -70,52 +82,57 @@ void System::step() {
   int bad = -1;
   grain_ke_.resize(bodies_.size());
   const double span = flight_steps_ * dt_;
-#pragma omp parallel for schedule(static) if (par_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const std::ptrdiff_t g = order_[i];
-    Body& b = bodies_[g];
-    if (b.asleep || flying_[g]) continue;
-    // Nothing can touch a free grain before the next boundary: it flies there in one step.
-    const bool flies = classify_ && !near_[g] && !near_walls(static_cast<std::size_t>(g), flight_reach_);
-    if (flies) {
-      fly(static_cast<std::size_t>(g), force_[g], span);
-      land_step_[g] = stats_.steps + flight_steps_;
-    } else if (liquid_.on) {
-      liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
-    } else if (damped(static_cast<std::size_t>(g))) {
-      Vector3d dv, dL;
-      implicit_damped_change(static_cast<std::size_t>(g), force_[g], torque_[g], mass_, 1.0, 1.0, dv, dL);
-      b.v = (b.v + dv) * decay;
-      b.x += b.v * dt_;
-      b.L = (b.L + dL) * decay;
-    } else {
-      // Symplectic Euler, with the background drag applied as an exact exponential decay.
-      b.v = (b.v + force_[g] * (dt_ / mass_)) * decay;
-      b.x += b.v * dt_;
-      b.L = (b.L + torque_[g] * dt_) * decay;
-    }
-    const Vector3d w = omega(b);
-    // A sphere's orientation is never used; a flier turned in its flight.
-    if (!flies && !point_grain_) turn(b.q, w, w.norm() * dt_);
-    grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(w);
-    if (!b.x.allFinite() || !b.v.allFinite() || !b.L.allFinite()) {
+#pragma omp parallel if (par_)
+  {
+    const auto [lo, hi] = owned_range();
+    const double t0 = omp_get_wtime();
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {
+      const std::ptrdiff_t g = order_[i];
+      Body& b = bodies_[g];
+      if (b.asleep || flying_[g]) continue;
+      // Nothing can touch a free grain before the next boundary: it flies there in one step.
+      const bool flies = classify_ && !near_[g] && !near_walls(static_cast<std::size_t>(g), flight_reach_);
+      if (flies) {
+        fly(static_cast<std::size_t>(g), force_[g], span);
+        land_step_[g] = stats_.steps + flight_steps_;
+      } else if (liquid_.on) {
+        liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
+      } else if (damped(static_cast<std::size_t>(g))) {
+        Vector3d dv, dL;
+        implicit_damped_change(static_cast<std::size_t>(g), force_[g], torque_[g], mass_, 1.0, 1.0, dv, dL);
+        b.v = (b.v + dv) * decay;
+        b.x += b.v * dt_;
+        b.L = (b.L + dL) * decay;
+      } else {
+        // Symplectic Euler, with the background drag applied as an exact exponential decay.
+        b.v = (b.v + force_[g] * (dt_ / mass_)) * decay;
+        b.x += b.v * dt_;
+        b.L = (b.L + torque_[g] * dt_) * decay;
+      }
+      const Vector3d w = omega(b);
+      // A sphere's orientation is never used; a flier turned in its flight.
+      if (!flies && !point_grain_) turn(b.q, w, w.norm() * dt_);
+      grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(w);
+      if (!b.x.allFinite() || !b.v.allFinite() || !b.L.allFinite()) {
 #pragma omp critical
-      bad = static_cast<int>(g);
-    }
-    if (flies) {
-      b.calm_steps = 0;
-    } else if (case_.sleep) {
-      const bool calm = b.v.norm() < case_.sleep_speed_m_s && w.norm() * Rb < case_.sleep_speed_m_s &&
-                        force_[g].norm() < case_.sleep_force_fraction * weight;
-      b.calm_steps = calm ? b.calm_steps + 1 : 0;
-      if (b.calm_steps >= case_.sleep_steps) {
-        b.asleep = 1;
-        b.v.setZero();
-        b.L.setZero();
-        grain_ke_[g] = 0;
-        update_world(static_cast<std::size_t>(g));  // a sleeper's cached spheres are where it rests
+        bad = static_cast<int>(g);
+      }
+      if (flies) {
+        b.calm_steps = 0;
+      } else if (case_.sleep) {
+        const bool calm = b.v.norm() < case_.sleep_speed_m_s && w.norm() * Rb < case_.sleep_speed_m_s &&
+                          force_[g].norm() < case_.sleep_force_fraction * weight;
+        b.calm_steps = calm ? b.calm_steps + 1 : 0;
+        if (b.calm_steps >= case_.sleep_steps) {
+          b.asleep = 1;
+          b.v.setZero();
+          b.L.setZero();
+          grain_ke_[g] = 0;
+          update_world(static_cast<std::size_t>(g));  // a sleeper's cached spheres are where it rests
+        }
       }
     }
+    add_busy(t0);
   }
   if (bad >= 0)
     throw std::runtime_error("numerical blow-up: grain " + std::to_string(bad) + " has a non-finite state at step " +
@@ -143,6 +160,7 @@ void System::step() {
   // hold none).
   step_ke_ = 0;
   for (std::ptrdiff_t g = 0; g < n; ++g) step_ke_ += bodies_[g].asleep ? 0.0 : grain_ke_[g];
+  if (par_) balance_threads();
   ++stats_.steps;
   stats_.time += dt_;
 }

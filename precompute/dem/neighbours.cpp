@@ -2,6 +2,8 @@
 // DEM neighbour search: cell list of grain centres, per-grain sphere-pair lists, and the spheres they make active.
 #include "system.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -44,20 +46,6 @@ std::vector<int> System::neighbours(std::size_t g) const {
   return out;
 }
 
-
-// The threads' grains (order_): sorted by lateral position x (wrapped into the box when
-// periodic), ties by index, so that OpenMP's static schedule gives each thread one slab.
-void System::order_by_x() {
-  const double lx = case_.domain_m[0];
-  std::vector<std::pair<double, int>> key(bodies_.size());
-  for (std::size_t g = 0; g < bodies_.size(); ++g) {
-    double x = bodies_[g].x.x();
-    if (periodic_) x -= lx * std::floor(x / lx);
-    key[g] = {x, static_cast<int>(g)};
-  }
-  std::sort(key.begin(), key.end());
-  for (std::size_t i = 0; i < key.size(); ++i) order_[i] = key[i].second;
-}
 
 void System::build_cells() {
   const auto& L = case_.domain_m;
@@ -278,31 +266,36 @@ void System::refresh_lists(bool all, double margin) {
   // Each grain checks its own pairs (in parallel: every pair of every awake grain, every step).
   int any = 0, new_candidates = 0;
   const auto mark = [&](int g) { std::atomic_ref<std::uint8_t>(need_world_[static_cast<std::size_t>(g)]).store(1, std::memory_order_relaxed); };
-#pragma omp parallel for schedule(static) reduction(|| : any, new_candidates) if (par_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const std::ptrdiff_t g = order_[i];
-    if (bodies_[g].asleep || flying_[g]) continue;
-    NeighbourList& L = lists_[g];
-    if (!has_list_[g]) {
-      find_candidates(static_cast<std::size_t>(g), L);
-      has_list_[g] = 1;
-      new_candidates = 1;
-    } else if (point_grain_) {
-      continue;  // its pairs live as long as its candidates
-    }
-    auto& re = rebuilt_[g];
-    re.clear();
-    for (std::size_t k = 0; k < L.b.size(); ++k) {
-      // A pair skipped until the next flight boundary needs its list only then, and the boundary
-      // checks it (with the reach as margin) before anything reads it.
-      if (L.ref[k].far_until > stats_.steps) continue;
-      if (!pair_valid(static_cast<std::size_t>(g), L.b[k], L.ref[k], margin)) {
-        re.push_back(static_cast<int>(k));
-        mark(static_cast<int>(g));
-        mark(L.b[k]);
-        any = 1;
+#pragma omp parallel reduction(|| : any, new_candidates) if (par_)
+  {
+    const auto [lo, hi] = owned_range();
+    const double t0 = omp_get_wtime();
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {
+      const std::ptrdiff_t g = order_[i];
+      if (bodies_[g].asleep || flying_[g]) continue;
+      NeighbourList& L = lists_[g];
+      if (!has_list_[g]) {
+        find_candidates(static_cast<std::size_t>(g), L);
+        has_list_[g] = 1;
+        new_candidates = 1;
+      } else if (point_grain_) {
+        continue;  // its pairs live as long as its candidates
+      }
+      auto& re = rebuilt_[g];
+      re.clear();
+      for (std::size_t k = 0; k < L.b.size(); ++k) {
+        // A pair skipped until the next flight boundary needs its list only then, and the boundary
+        // checks it (with the reach as margin) before anything reads it.
+        if (L.ref[k].far_until > stats_.steps) continue;
+        if (!pair_valid(static_cast<std::size_t>(g), L.b[k], L.ref[k], margin)) {
+          re.push_back(static_cast<int>(k));
+          mark(static_cast<int>(g));
+          mark(L.b[k]);
+          any = 1;
+        }
       }
     }
+    add_busy(t0);
   }
   if (new_candidates) ++candidates_version_;
   if (!any) return;

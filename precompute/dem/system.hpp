@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "case_file.hpp"
@@ -213,16 +214,27 @@ class System {
   std::vector<Eigen::Vector3d> force_, torque_;
   std::vector<std::vector<PairForce>> pair_out_;  // scratch: per grain and candidate, step_forces' pairs
   std::vector<std::vector<std::uint8_t>> touch_;  // scratch: as pair_out_, its touch flags, dense
-  // The threads' share of the grains: every per-step parallel loop runs over order_ with OpenMP's
-  // static schedule, so each thread takes one contiguous range of it, the same in every loop and
-  // step. order_ is the grains sorted by lateral position at each grain-level list build
+  // The threads' share of the grains (threads.cpp): every per-step parallel loop runs over
+  // order_, each thread over its own contiguous range of it (owned_range), the same in every loop
+  // and step. order_ is the grains sorted by lateral position at each grain-level list build
   // (order_by_x): a thread's grains neighbour each other, and their data and most of their
   // partners' stay in its core's cache. (Dealt out by index, half of every grain's partners, and
   // its own data from the loop before, sat in the other core's cache; on the 2-core dev VM a
-  // cache line takes ~240 ns to cross, docs/benchmarks.md 7.) Which thread does what changes no
-  // sum: each grain's are in its own list's order.
+  // cache line takes ~240 ns to cross, docs/benchmarks.md 7.) The ranges' bounds (split_) follow
+  // the threads' busy time (balance_threads). Which thread does what changes no sum: each
+  // grain's are in its own list's order.
   std::vector<int> order_;
   void order_by_x();
+  std::pair<std::ptrdiff_t, std::ptrdiff_t> owned_range() const;  // this thread's [lo, hi) of order_
+  void add_busy(double since);  // this thread's time in a loop since omp_get_wtime() read `since`
+  void balance_threads();
+  std::vector<std::ptrdiff_t> split_;
+  struct alignas(64) Busy {  // a cache line each: the threads write them at once
+    double s = 0;
+  };
+  std::vector<Busy> busy_;
+  int balance_steps_ = 0;
+  static constexpr int kBalanceSteps = 32;
   std::vector<std::uint8_t> idle_;                // scratch: per grain, asleep or flying this step
   // Per grain and candidate: the grain's index in the candidate's list (-1: not in it), valid
   // while reverse_version_ == candidates_version_ (which every change of a candidate list bumps).
