@@ -23,6 +23,12 @@ namespace grainpack::dem {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+// Threads' ranges of a grain order: split[t] to split[t + 1] for thread t (split[0] = 0,
+// split[T] = n), after they ran busy_s[t] seconds on them. Returned: the bounds moved half way
+// towards those at which all would have taken the same time, each range keeping a grain at least
+// (threads.cpp). Unchanged where a thread measured nothing.
+std::vector<std::ptrdiff_t> rebalanced_split(const std::vector<std::ptrdiff_t>& split, const std::vector<double>& busy_s);
+
 struct Body {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();  // centre of mass, m
   Eigen::Vector3d v = Eigen::Vector3d::Zero();  // m/s

@@ -39,9 +39,30 @@ void System::add_busy(double since) {
     busy_[omp_get_thread_num()].s += omp_get_wtime() - since;
 }
 
-// Every kBalanceSteps threaded steps: each thread's grains per busy second says its speed on its
-// slab; the slabs move half way towards the widths at which all would finish together. (The
-// thread that also runs the serial parts, and a slab with a denser bed, would otherwise wait.)
+std::vector<std::ptrdiff_t> rebalanced_split(const std::vector<std::ptrdiff_t>& split, const std::vector<double>& busy_s) {
+  const std::size_t T = busy_s.size();
+  if (split.size() != T + 1 || T < 2) return split;
+  const std::ptrdiff_t n = split.back();
+  std::vector<double> speed(T);
+  double total = 0;
+  for (std::size_t t = 0; t < T; ++t) {
+    if (!(busy_s[t] > 0) || split[t + 1] <= split[t]) return split;  // nothing measured
+    speed[t] = double(split[t + 1] - split[t]) / busy_s[t];
+    total += speed[t];
+  }
+  std::vector<std::ptrdiff_t> out(split);
+  double start = 0;
+  for (std::size_t t = 0; t + 1 < T; ++t) {
+    const double now = double(split[t + 1] - split[t]), target = double(n) * speed[t] / total;
+    start += now + 0.5 * (target - now);
+    const auto lo = out[t] + 1, hi = n - static_cast<std::ptrdiff_t>(T - t - 1);
+    out[t + 1] = std::clamp(static_cast<std::ptrdiff_t>(std::lround(start)), lo, hi);
+  }
+  return out;
+}
+
+// Every kBalanceSteps threaded steps the slabs move by rebalanced_split. (The thread that also
+// runs the serial parts, and a slab with a denser bed, would otherwise wait at every loop's end.)
 void System::balance_threads() {
   const auto n = static_cast<std::ptrdiff_t>(order_.size());
   const int T = omp_get_max_threads();
@@ -55,19 +76,9 @@ void System::balance_threads() {
   }
   if (++balance_steps_ < kBalanceSteps) return;
   balance_steps_ = 0;
-  std::vector<double> speed(static_cast<std::size_t>(T));
-  double total = 0;
-  for (int t = 0; t < T; ++t) {
-    if (busy_[t].s <= 0) return;  // a thread that did nothing measured nothing
-    speed[t] = double(split_[t + 1] - split_[t]) / busy_[t].s;
-    total += speed[t];
-  }
-  double start = 0;
-  for (int t = 0; t < T; ++t) {
-    const double now = double(split_[t + 1] - split_[t]), target = double(n) * speed[t] / total;
-    start += now + 0.5 * (target - now);
-    if (t + 1 < T) split_[t + 1] = std::clamp(static_cast<std::ptrdiff_t>(std::lround(start)), split_[t] + 1, n - (T - t - 1));
-  }
+  std::vector<double> busy_s(static_cast<std::size_t>(T));
+  for (int t = 0; t < T; ++t) busy_s[t] = busy_[t].s;
+  split_ = rebalanced_split(split_, busy_s);
   busy_.assign(static_cast<std::size_t>(T), Busy{});
 }
 

@@ -72,5 +72,35 @@ TEST(ThreadsTest, ImplicitDashpotBedIsTheSameOnOneAndTwoThreads) {
   EXPECT_EQ(one.stats().contact_evals, two.stats().contact_evals);
 }
 
+// The threads' slabs (threads.cpp) move half way towards equal busy times, keep a grain each,
+// and stay where nothing was measured.
+TEST(ThreadsTest, SlabsMoveHalfWayTowardsEqualBusyTimes) {
+  using Split = std::vector<std::ptrdiff_t>;
+  // Thread 0 took twice as long on as many grains: it runs at half the speed, so equal times
+  // want it at 1000/3 grains; half way from 500 is 416.7.
+  EXPECT_EQ(rebalanced_split(Split{0, 500, 1000}, {2.0, 1.0}), (Split{0, 417, 1000}));
+  EXPECT_EQ(rebalanced_split(Split{0, 500, 1000}, {1.0, 1.0}), (Split{0, 500, 1000}));
+  // Repeated, the bound converges on 1000/3 (the speeds per grain held fixed).
+  Split s{0, 500, 1000};
+  for (int k = 0; k < 40; ++k) {
+    const double n0 = double(s[1]), n1 = double(1000 - s[1]);
+    s = rebalanced_split(s, {2.0 * n0 / 500, 1.0 * n1 / 500});
+  }
+  EXPECT_NEAR(double(s[1]), 1000.0 / 3, 1.0);
+  // Three threads: the middle one slow.
+  const Split three = rebalanced_split(Split{0, 300, 600, 900}, {1.0, 3.0, 1.0});
+  EXPECT_EQ(three.front(), 0);
+  EXPECT_EQ(three.back(), 900);
+  EXPECT_LT(three[2] - three[1], 300);
+  EXPECT_GT(three[1], 300);
+  // However lopsided the times, every thread keeps a grain.
+  const Split lop = rebalanced_split(Split{0, 2, 4}, {1e6, 1e-9});
+  EXPECT_GE(lop[1], 1);
+  EXPECT_LE(lop[1], 3);
+  // Nothing measured (a thread idle, or a malformed split): unchanged.
+  EXPECT_EQ(rebalanced_split(Split{0, 500, 1000}, {0.0, 1.0}), (Split{0, 500, 1000}));
+  EXPECT_EQ(rebalanced_split(Split{0, 1000}, {1.0, 1.0}), (Split{0, 1000}));
+}
+
 }  // namespace
 }  // namespace grainpack::dem
