@@ -67,10 +67,20 @@ template <bool kAll>
 [[gnu::always_inline]] inline void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts,
                                                      PairDamp* damp) {
   const NeighbourList& nl = lists_[a];
-  const auto& pa = world_[a];
   const std::size_t b = static_cast<std::size_t>(nl.b[k]);
-  const auto& pb = world_[b];
   const Vector3d& sh = nl.shift[k];  // b's image nearest a (zero with walls)
+  // Sphere centres from the grains' poses at the step's start, computed where a listed pair needs
+  // them: the same numbers update_world stores (x + R p), without writing every listed sphere of
+  // every grain each step and reading it back, often from the other core's cache. A point
+  // grain's one centre is its stored position; move_every_sphere (a test's switch) reads the
+  // stored centres too.
+  const bool stored = point_grain_ || move_every_sphere_;
+  const Matrix3d& Ra = rot_[a];
+  const Matrix3d& Rb = rot_[b];
+  const Vector3d& xa = bodies_[a].x;
+  const Vector3d& xb_pose = bodies_[b].x;
+  auto pa = [&](int i) -> Vector3d { return stored ? world_[a][i] : Vector3d(xa + Ra * tmpl_.spheres[i].pos); };
+  auto pb = [&](int j) -> Vector3d { return stored ? world_[b][j] : Vector3d(xb_pose + Rb * tmpl_.spheres[j].pos); };
   out.touch = false;
   // The sphere pairs of this grain pair that touch now. Two grains meeting on a face touch
   // through many pairs at once: the pair's dashpots share one critical damping (each gets
@@ -83,7 +93,7 @@ template <bool kAll>
   // Sphere pair e within `grow` of touching (grow 0: touching; coincident centres are no contact).
   auto within = [&](int e, double grow) {
     const auto [i, j] = nl.ij[e];
-    const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius + grow, d2 = (pb[j] + sh - pa[i]).squaredNorm();
+    const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius + grow, d2 = (pb(j) + sh - pa(i)).squaredNorm();
     return d2 < rr * rr && d2 != 0;
   };
   auto overlaps = [&](int e) { return within(e, 0.0); };
@@ -132,10 +142,11 @@ template <bool kAll>
   auto contact = [&](int e) {
     const auto [i, j] = nl.ij[e];
     const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
-    const Vector3d d = pb[j] + sh - pa[i];
+    const Vector3d ca_i = pa(i);
+    const Vector3d d = pb(j) + sh - ca_i;
     const double dist = d.norm(), delta = ri + rj - dist;
     const Vector3d n = d / dist;
-    const Vector3d arm_a = (pa[i] - A.x) + n * (ri - 0.5 * delta);
+    const Vector3d arm_a = (ca_i - A.x) + n * (ri - 0.5 * delta);
     const Vector3d cp = A.x + arm_a;
     const Vector3d va = A.v + wa.cross(arm_a), vb = B.v + wb.cross(cp - xb);
     const double vn = (vb - va).dot(n);  // > 0: separating

@@ -91,7 +91,9 @@ void System::fly(std::size_t g, const Vector3d& F, double span) {
   const Vector3d w = omega(b);
   if (!point_grain_) turn(b.q, w, w.norm() * span * phi(zr));
   b.L *= std::exp(-zr);
-  update_active(g);  // its partners test their pairs against where it now is
+  // Its partners test their pairs against where it now is.
+  if (point_grain_) update_world(g);
+  else update_pose(g);
 }
 
 }  // namespace grainpack::dem

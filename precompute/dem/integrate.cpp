@@ -33,8 +33,8 @@ void System::step() {
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
       const std::ptrdiff_t g = order_[i];
       if (!bodies_[g].asleep && !flying_[g]) {
-        if (move_every_sphere_) update_world(static_cast<std::size_t>(g));
-        else update_active(static_cast<std::size_t>(g));
+        if (move_every_sphere_ || point_grain_) update_world(static_cast<std::size_t>(g));
+        else update_pose(static_cast<std::size_t>(g));  // pair_force places the spheres it tests
       }
     }
     add_busy(t0);

@@ -19,25 +19,6 @@ using Eigen::Vector3d;
 }  // namespace
 
 
-void System::collect_active() {
-  const std::size_t n = bodies_.size(), ns = tmpl_.spheres.size();
-  active_flag_.assign(n * ns, 0);
-  for (std::size_t a = 0; a < n; ++a) {
-    if (!has_list_[a]) continue;
-    const NeighbourList& nl = lists_[a];
-    for (std::size_t k = 0; k < nl.b.size(); ++k)
-      for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
-        active_flag_[a * ns + nl.ij[e].first] = 1;
-        active_flag_[static_cast<std::size_t>(nl.b[k]) * ns + nl.ij[e].second] = 1;
-      }
-  }
-  for (std::size_t a = 0; a < n; ++a) {
-    active_[a].clear();
-    for (std::size_t k = 0; k < ns; ++k)
-      if (active_flag_[a * ns + k]) active_[a].push_back(static_cast<int>(k));
-  }
-}
-
 std::vector<int> System::neighbours(std::size_t g) const {
   const NeighbourList& nl = lists_[g];
   std::vector<int> out;
@@ -244,7 +225,6 @@ void System::rebuild_grain_lists(bool all, double margin) {
   }
   ++stats_.list_builds;
   ++candidates_version_;
-  collect_active();
 }
 
 void System::refresh_lists(bool all, double margin) {
@@ -311,23 +291,7 @@ void System::refresh_lists(bool all, double margin) {
 #pragma omp parallel for schedule(dynamic, 8) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g)
     if (!rebuilt_[g].empty()) rebuild_pairs(static_cast<std::size_t>(g), rebuilt_[g]);
-  // The spheres the new lists refer to move from now on (the others stay listed until the next
-  // grain-level build: moving a few spheres too many changes nothing).
-  const std::size_t ns = tmpl_.spheres.size();
-  auto activate = [&](std::size_t g, int k) {
-    if (active_flag_[g * ns + static_cast<std::size_t>(k)]) return;
-    active_flag_[g * ns + static_cast<std::size_t>(k)] = 1;
-    active_[g].push_back(k);
-  };
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
-    const NeighbourList& L = lists_[g];
-    for (const int k : rebuilt_[g])
-      for (int e = L.start[k]; e < L.start[k + 1]; ++e) {
-        activate(static_cast<std::size_t>(g), L.ij[e].first);
-        activate(static_cast<std::size_t>(L.b[k]), L.ij[e].second);
-      }
-    rebuilt_[g].clear();
-  }
+  for (auto& r : rebuilt_) r.clear();
 }
 
 }  // namespace grainpack::dem

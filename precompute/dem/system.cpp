@@ -106,13 +106,6 @@ void System::update_world(std::size_t g) {
   for (std::size_t k = 0; k < w.size(); ++k) w[k] = bodies_[g].x + R * tmpl_.spheres[k].pos;
 }
 
-void System::update_active(std::size_t g) {
-  if (world_[g].size() != tmpl_.spheres.size() || point_grain_) return update_world(g);
-  const Matrix3d& R = update_pose(g);
-  auto& w = world_[g];
-  for (const int k : active_[g]) w[k] = bodies_[g].x + R * tmpl_.spheres[k].pos;
-}
-
 // Cluster centres serve the list builds and a sleeper's neighbours only: refreshed at each list
 // build and when a grain's spheres are all placed, not every step.
 void System::update_clusters(std::size_t g) {
@@ -196,7 +189,6 @@ void System::reset_derived() {
   inv_inertia_world_.assign(n, isotropic_ ? Matrix3d(Matrix3d::Identity() / inertia_.x()) : Matrix3d::Zero());
   rot_.assign(n, Matrix3d::Identity());
   omega_.assign(n, Vector3d::Zero());
-  active_.assign(n, {});
   wake_flag_.assign(n, 0);
   force_.assign(n, Vector3d::Zero());
   torque_.assign(n, Vector3d::Zero());
@@ -208,7 +200,6 @@ void System::reset_derived() {
   has_list_.assign(n, 0);
   need_world_.assign(n, 0);
   rebuilt_.assign(n, {});
-  active_flag_.assign(n * tmpl_.spheres.size(), 0);
   cell_start_.clear();  // no grain-level list yet
   springs_.clear();
   springs_out_.assign(n, {});

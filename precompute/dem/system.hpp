@@ -107,8 +107,8 @@ class System {
   std::vector<int> neighbours(std::size_t g) const;
   double kinetic_energy() const;  // translational + rotational, J
 
-  // Move every contact sphere each step instead of only those in neighbour lists (the results
-  // must not change: tests compare the two).
+  // Store every contact sphere's centre each step and test the stored centres, instead of placing
+  // the tested spheres from the poses (the results must not change: tests compare the two).
   void move_every_sphere(bool on) { move_every_sphere_ = on; }
   // Skip, between flight boundaries, the sphere tests of grain pairs that nothing can bring into
   // touch before the next (on by default; the results must not change: tests compare the two).
@@ -124,10 +124,8 @@ class System {
 
  private:
   void update_world(std::size_t g);   // every contact sphere of g
-  void update_active(std::size_t g);  // only the spheres some neighbour list refers to
   const Eigen::Matrix3d& update_pose(std::size_t g);  // rotation, inertia, omega
   void update_clusters(std::size_t g);                // cluster centres from the pose
-  void collect_active();
   void build_cells();
   struct NeighbourList;
   struct PairRef;
@@ -207,15 +205,13 @@ class System {
   // Per-contact memory (tangential spring, impact damping): friction, wall friction or lubrication.
   bool memory_ = false;
   std::vector<Body> bodies_;
-  std::vector<std::vector<Eigen::Vector3d>> world_;  // cached sphere centres per grain
+  // Sphere centres per grain, for the pair-list builds (placed when a build reads them, and when a
+  // grain falls asleep); the force pass places the spheres it tests from the poses instead.
+  std::vector<std::vector<Eigen::Vector3d>> world_;
   std::vector<std::vector<Eigen::Vector3d>> world_clusters_;  // cached cluster centres
   std::vector<Eigen::Matrix3d> inv_inertia_world_;             // cached R I^-1 R^T
   std::vector<Eigen::Matrix3d> rot_;                           // cached rotation matrices
   std::vector<Eigen::Vector3d> omega_;                         // cached angular velocities
-  // Per grain: its spheres that appear in any neighbour list, the only ones a step moves (a
-  // dendrite's inner and far-side spheres touch nothing most of the time).
-  std::vector<std::vector<int>> active_;
-  std::vector<std::uint8_t> active_flag_;
   std::vector<std::uint8_t> wake_flag_;
   std::vector<Eigen::Vector3d> force_, torque_;
   std::vector<std::vector<PairForce>> pair_out_;  // scratch: per grain and candidate, step_forces' pairs

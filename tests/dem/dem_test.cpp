@@ -311,9 +311,10 @@ TEST(RestartTest, ResumedRunEqualsUninterruptedRun) {
   }
 }
 
-// A step moves only the spheres some neighbour list refers to; moving all of them must give the
-// same trajectory, bit for bit.
-TEST(ActiveSpheresTest, MovingOnlyListedSpheresChangesNothing) {
+// A step stores no sphere centre: the force pass places the spheres it tests from the grains'
+// poses. Storing every sphere's centre each step, and testing those, must give the same
+// trajectory, bit for bit.
+TEST(ActiveSpheresTest, PlacingTestedSpheresFromThePosesChangesNothing) {
   const Case c = small_dendrite_case();
   System a(c, make_template(c)), b(c, make_template(c));
   a.initialise();
