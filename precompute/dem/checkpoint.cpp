@@ -139,6 +139,7 @@ void System::load(const std::string& path) {
       if (!v1) get(s, pos, sp.zeta, path);
     }
   }
+  index_springs();
   for (std::size_t g = 0; g < n; ++g) update_world(g);
 }
 }  // namespace grainpack::dem

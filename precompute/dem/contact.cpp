@@ -429,9 +429,13 @@ template void System::step_forces<false>(std::vector<Vector3d>&, std::vector<Vec
 
 
 const System::Spring* System::find_spring(std::uint64_t key) const {
-  const auto it = std::lower_bound(springs_.begin(), springs_.end(), key,
-                                   [](const Spring& s, std::uint64_t k) { return s.key < k; });
-  return it != springs_.end() && it->key == key ? &*it : nullptr;
+  const auto it = std::lower_bound(spring_keys_.begin(), spring_keys_.end(), key);
+  return it != spring_keys_.end() && *it == key ? &springs_[static_cast<std::size_t>(it - spring_keys_.begin())] : nullptr;
+}
+
+void System::index_springs() {
+  spring_keys_.resize(springs_.size());
+  for (std::size_t k = 0; k < springs_.size(); ++k) spring_keys_[k] = springs_[k].key;
 }
 
 
@@ -479,6 +483,7 @@ void System::merge_springs() {
   if (std::is_sorted(mid, next.end(), by_key)) std::inplace_merge(next.begin(), mid, next.end(), by_key);
   else std::sort(next.begin(), next.end(), by_key);
   springs_.swap(next);
+  index_springs();
 }
 
 }  // namespace grainpack::dem

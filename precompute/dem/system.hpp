@@ -312,6 +312,10 @@ class System {
     double zeta;  // damping ratio fixed at the impact that began the contact
   };
   std::vector<Spring> springs_, springs_next_;     // (next: merge scratch, kept for its capacity)
+  // springs_' keys alone, dense (8 bytes a record, not 40): the lookup's binary search, once per
+  // touching sphere pair, then stays in cache. index_springs() after every change of springs_.
+  std::vector<std::uint64_t> spring_keys_;
+  void index_springs();
   std::vector<std::vector<Spring>> springs_out_;  // per grain: the springs it wrote this step
   double kt_ = 0;                                 // tangential spring stiffness, N/m
   const Spring* find_spring(std::uint64_t key) const;
