@@ -40,7 +40,8 @@ using Eigen::Vector3d;
 // gn along n and gt across it (0 where the spring slides), on the contact point's velocity
 // v + omega x arm = J (v, omega), J = [1, -[arm]x]: C += gn j j^T + gt (J^T J - j j^T), j = J^T n.
 // Only the lower triangle is kept (C is symmetric; the solve reads no more).
-void add_contact_damping(Matrix6d& C, const Vector3d& arm, const Vector3d& n, double gn, double gt) {
+template <class Lower>  // Matrix6d or Lower6
+void add_contact_damping(Lower& C, const Vector3d& arm, const Vector3d& n, double gn, double gt) {
   double j[6];
   const Vector3d an = arm.cross(n);
   for (int r = 0; r < 3; ++r) j[r] = n[r], j[r + 3] = an[r];
@@ -222,7 +223,7 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
     if (!pf.touch) continue;
     F += pf.f;
     T += pf.t_a;
-    if (damp) *damp += pd.a;
+    if (damp) add_lower(*damp, pd.a);
   }
   wall_forces<kAll>(a, F, T, max_ovl, damp);
 }
@@ -288,7 +289,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
           if (!touch[k]) continue;
           F += pair_out_[a][k].f;
           T += pair_out_[a][k].t_a;
-          if (C) *C += pair_damp_[a][k].a;
+          if (C) add_lower(*C, pair_damp_[a][k].a);
           continue;
         }
         // The partner evaluated it, if a is among its candidates (otherwise, both lists being
@@ -298,7 +299,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
         const PairForce& pf = pair_out_[b][static_cast<std::size_t>(kb)];
         F -= pf.f;
         T += pf.t_b;
-        if (C) *C += pair_damp_[b][static_cast<std::size_t>(kb)].b;
+        if (C) add_lower(*C, pair_damp_[b][static_cast<std::size_t>(kb)].b);
       }
       wall_forces<kAll>(a, F, T, max_ovl, C);
     }

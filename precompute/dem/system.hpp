@@ -22,6 +22,21 @@
 namespace grainpack::dem {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
+// The lower triangle of a symmetric 6 x 6 matrix, packed by rows (21 numbers where Matrix6d holds
+// 36): the per-pair damping records are written and read back every step.
+struct Lower6 {
+  double v[21];
+  double& operator()(int r, int c) { return v[r * (r + 1) / 2 + c]; }
+  double operator()(int r, int c) const { return v[r * (r + 1) / 2 + c]; }
+  void setZero() {
+    for (double& x : v) x = 0;
+  }
+};
+// C's lower triangle += L.
+inline void add_lower(Matrix6d& C, const Lower6& L) {
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c <= r; ++c) C(r, c) += L(r, c);
+}
 
 // Threads' ranges of a grain order: split[t] to split[t + 1] for thread t (split[0] = 0,
 // split[T] = n), after they ran busy_s[t] seconds on them. Returned: the bounds moved half way
@@ -148,7 +163,7 @@ class System {
   // implicit_dashpot: the damping matrices of the pair's dashpots on each grain's own (v, omega),
   // C_a and C_b (PairDamp; damp null otherwise).
   struct PairDamp {
-    Matrix6d a, b;
+    Lower6 a, b;
   };
   template <bool kAll>
   void pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts,
