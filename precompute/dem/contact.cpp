@@ -341,7 +341,7 @@ void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ov
                                         Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
     const Matrix3d& R = rot_[a];
     // Only the floor within reach (periodic, or far from the side walls): a sphere's height alone
-    // decides, and only those within reach of it are moved (wall spheres need not be active).
+    // decides, and only those within reach of it are moved.
     const bool floor_only = !side_wall;
     // The touching spheres first: each wall's share of the critical damping, as between grains
     // (above), needs their count.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// DEM neighbour search: cell list of grain centres, per-grain sphere-pair lists, and the spheres they make active.
+// DEM neighbour search: cell list of grain centres, per-grain sphere-pair lists, and their validity.
 #include "system.hpp"
 
 #include <omp.h>
@@ -90,7 +90,7 @@ void System::find_candidates(std::size_t a, NeighbourList& out) const {
 
 // Appends to ij the sphere pairs of grain a with candidate b (at image shift) closer than
 // r_i + r_j + skin now, sorted (i, j), from both grains' current sphere and cluster centres
-// (every sphere, not only the active ones), and records both poses in ref.
+// (every sphere, placed for the build), and records both poses in ref.
 void System::build_pair(std::size_t a, int b, const Vector3d& sh, PairRef& ref, std::vector<std::pair<int, int>>& ij) const {
   const Body& A = bodies_[a];
   ref = {true, A.x, bodies_[b].x, A.q, bodies_[b].q};
@@ -177,7 +177,7 @@ void System::rebuild_pairs(std::size_t a, const std::vector<int>& which) {
 void System::rebuild_grain_lists(bool all, double margin) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   const bool par = par_ || all;
-  // Pair builds read every sphere of both grains: bring the inactive ones up to date.
+  // Pair builds read every sphere of both grains: place them all.
 #pragma omp parallel for schedule(static) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g)
     if (!bodies_[g].asleep) {

@@ -242,7 +242,9 @@ class System {
   // grain's are in its own list's order.
   std::vector<int> order_;
   void order_by_x();
-  std::pair<std::ptrdiff_t, std::ptrdiff_t> owned_range() const;  // this thread's [lo, hi) of order_
+  // This thread's [lo, hi) of order_. Each loop spells out its range, clock and add_busy: a shared
+  // helper taking the loop body as a lambda ran 5-11 % slower on the 1000-grain bed (A/B, one thread).
+  std::pair<std::ptrdiff_t, std::ptrdiff_t> owned_range() const;
   void add_busy(double since);  // this thread's time in a loop since omp_get_wtime() read `since`
   void balance_threads();
   std::vector<std::ptrdiff_t> split_;
