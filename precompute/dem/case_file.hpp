@@ -60,6 +60,10 @@ struct Case {
   // or wall within a reach bounded by the fastest grain's motion) flies them in one exact step
   // of its own free motion and is left out of the steps between; 1 = off.
   int free_flight_steps = 1;
+  // Number the placed grains by lateral position x, not in placement order: the threads work on
+  // lateral slabs, so their grains then sit in separate stretches of every per-grain array.
+  // The same initial state relabelled; the trajectory changes (chaotically) from false.
+  bool number_by_x = false;
   // sleeping and stopping
   bool sleep = true;
   double sleep_speed_m_s = 2e-4;   // a grain sleeps after sleep_steps below this speed ...

@@ -112,8 +112,31 @@ template <bool kAll>
       }
     }
   };
-  if (classify) scan(std::true_type{});
-  else scan(std::false_type{});
+  if (classify) {
+    scan(std::true_type{});
+  } else if (stored) {
+    scan(std::false_type{});
+  } else {
+    // The hot ordinary step: each listed pair is first tested in a's body frame, where a's
+    // sphere sits at its template position and b's needs one rotation instead of two. The two
+    // frames round differently, by ~1e-16 m on centres within metres of the origin, so the test
+    // keeps a relative slack of 1e-9 on the squared distance (~1e-16 m of a 4e-4 m sphere pair
+    // is 1e-12) and the world-frame test above decides: the touching set, its order and so the
+    // trajectory are those of the world-frame scan bit for bit.
+    const Matrix3d Rab = Ra.transpose() * Rb;
+    const Vector3d c = Ra.transpose() * (xb_pose + sh - xa);
+    for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
+      const auto [i, j] = nl.ij[e];
+      const Sphere& si = tmpl_.spheres[i];
+      const Sphere& sj = tmpl_.spheres[j];
+      const double rr = si.radius + sj.radius;
+      const double d2 = (c + Rab * sj.pos - si.pos).squaredNorm();
+      if (d2 < rr * rr * (1 + 1e-9) && overlaps(e)) {
+        if (n_touch < kMaxPairContacts) touching[n_touch] = e;
+        ++n_touch;
+      }
+    }
+  }
   if (near) {
     std::atomic_ref<std::uint8_t>(near_[a]).store(1, std::memory_order_relaxed);
     std::atomic_ref<std::uint8_t>(near_[b]).store(1, std::memory_order_relaxed);
@@ -430,13 +453,24 @@ template void System::step_forces<false>(std::vector<Vector3d>&, std::vector<Vec
 
 
 const System::Spring* System::find_spring(std::uint64_t key) const {
-  const auto it = std::lower_bound(spring_keys_.begin(), spring_keys_.end(), key);
-  return it != spring_keys_.end() && *it == key ? &springs_[static_cast<std::size_t>(it - spring_keys_.begin())] : nullptr;
+  const std::size_t lo = static_cast<std::size_t>(key >> 44);
+  if (lo + 1 >= spring_first_.size()) return nullptr;
+  const auto end = spring_keys_.begin() + spring_first_[lo + 1];
+  const auto it = std::lower_bound(spring_keys_.begin() + spring_first_[lo], end, key);
+  return it != end && *it == key ? &springs_[static_cast<std::size_t>(it - spring_keys_.begin())] : nullptr;
 }
 
 void System::index_springs() {
   spring_keys_.resize(springs_.size());
   for (std::size_t k = 0; k < springs_.size(); ++k) spring_keys_[k] = springs_[k].key;
+  // The keys are sorted, so each grain's records are one run: its first is where the lower grain
+  // index first reaches it.
+  spring_first_.assign(bodies_.size() + 1, 0);
+  std::size_t k = 0;
+  for (std::size_t g = 0; g <= bodies_.size(); ++g) {
+    while (k < spring_keys_.size() && (spring_keys_[k] >> 44) < g) ++k;
+    spring_first_[g] = static_cast<std::uint32_t>(k);
+  }
 }
 
 

@@ -332,6 +332,9 @@ class System {
   // springs_' keys alone, dense (8 bytes a record, not 40): the lookup's binary search, once per
   // touching sphere pair, then stays in cache. index_springs() after every change of springs_.
   std::vector<std::uint64_t> spring_keys_;
+  // Per grain g, the first record keyed on g as the lower grain (n + 1 entries): a lookup searches
+  // only its own grain's few records, in a line or two of cache, not the whole key array.
+  std::vector<std::uint32_t> spring_first_;
   void index_springs();
   std::vector<std::vector<Spring>> springs_out_;  // per grain: the springs it wrote this step
   double kt_ = 0;                                 // tangential spring stiffness, N/m

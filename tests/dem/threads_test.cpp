@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
+
+#include "case_file.hpp"
 #include "scenes.hpp"
 
 namespace grainpack::dem {
@@ -100,6 +103,38 @@ TEST(ThreadsTest, SlabsMoveHalfWayTowardsEqualBusyTimes) {
   // Nothing measured (a thread idle, or a malformed split): unchanged.
   EXPECT_EQ(rebalanced_split(Split{0, 500, 1000}, {0.0, 1.0}), (Split{0, 500, 1000}));
   EXPECT_EQ(rebalanced_split(Split{0, 1000}, {1.0, 1.0}), (Split{0, 1000}));
+}
+
+// number_by_x relabels the placed grains in lateral order, so that each thread's slab is one
+// stretch of every per-grain array: the same poses, the labels sorted by (wrapped) x.
+TEST(ThreadsTest, NumberingByXRelabelsThePlacementInLateralOrder) {
+  Case c = test::free_space(60);
+  c.lateral = "periodic";
+  c.gravity_m_s2 = 9.81;
+  auto placed = [&](bool by_x) {
+    Case k = c;
+    k.number_by_x = by_x;
+    return test::placed_dendrites(k, 60, 60, {0.04, 0.04, 0.08});
+  };
+  System in_order = placed(false), by_x = placed(true);
+  const double L = 0.04;
+  auto wrapped = [&](double x) { return x - L * std::floor(x / L); };
+  bool sorted_already = true;
+  for (std::size_t g = 1; g < 60; ++g) {
+    EXPECT_LE(wrapped(by_x.bodies()[g - 1].x.x()), wrapped(by_x.bodies()[g].x.x())) << "grain " << g;
+    sorted_already &= wrapped(in_order.bodies()[g - 1].x.x()) <= wrapped(in_order.bodies()[g].x.x());
+  }
+  EXPECT_FALSE(sorted_already) << "the placement order should not be lateral already";
+  // Every relabelled grain is one placed grain, pose for pose.
+  std::vector<bool> used(60, false);
+  for (const auto& b : by_x.bodies()) {
+    int match = -1;
+    for (std::size_t g = 0; g < 60 && match < 0; ++g)
+      if (!used[g] && in_order.bodies()[g].x == b.x && in_order.bodies()[g].q.coeffs() == b.q.coeffs()) match = int(g);
+    ASSERT_GE(match, 0) << "a relabelled grain at x = " << b.x.transpose() << " was never placed";
+    used[static_cast<std::size_t>(match)] = true;
+  }
+  EXPECT_THROW(parse_case("shape = sphere\nn_grains = 2\ndomain_m = 0.1 0.1 0.1\nnumber_by_x = maybe\n", "x.case"), std::runtime_error);
 }
 
 }  // namespace
