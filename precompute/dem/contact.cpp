@@ -502,6 +502,10 @@ Vector3d System::rolling_torque(const Vector3d& w_rel, double r_eff, double f_n)
 // partner's index: then everything is sorted), and are merged with the sleepers' in one pass.
 // Keys are unique, so the result is that of one sort of everything.
 void System::merge_springs() {
+  if (par_ && merge_in_place_ && merge_springs_in_place()) {
+    ++steps_merged_in_place_;
+    return;
+  }
   const auto by_key = [](const Spring& x, const Spring& y) { return x.key < y.key; };
   std::vector<Spring>& next = springs_next_;  // reused: no allocation per step
   next.clear();
@@ -519,6 +523,57 @@ void System::merge_springs() {
   else std::sort(next.begin(), next.end(), by_key);
   springs_.swap(next);
   index_springs();
+}
+
+// The common case of a bed with nothing asleep, on the threads: every grain's records are keyed
+// on itself as the lower grain and written in key order, so the merge above is their
+// concatenation in grain order. Each thread then copies its own grains' records into place (and
+// their keys and runs), so the records stay in the cache of the thread that reads them next
+// step, instead of all passing through the main thread's. Returns false, changing nothing, where
+// a grain sleeps or a record is keyed on another grain (a sleeping or flying partner's).
+bool System::merge_springs_in_place() {
+  spring_count_.resize(bodies_.size() + 1);
+  bool ok = true;
+#pragma omp parallel reduction(&& : ok)
+  {
+    const auto [lo, hi] = owned_range();
+    for (std::ptrdiff_t i = lo; i < hi && ok; ++i) {
+      const std::size_t g = static_cast<std::size_t>(order_[i]);
+      const auto& out = springs_out_[g];
+      ok = !bodies_[g].asleep;
+      for (std::size_t k = 0; k < out.size() && ok; ++k)
+        ok = (out[k].key >> 44) == g && (k == 0 || out[k - 1].key < out[k].key);
+      spring_count_[g] = static_cast<std::uint32_t>(out.size());
+    }
+  }
+  if (!ok) return false;
+  std::uint32_t total = 0;
+  for (std::size_t g = 0; g < bodies_.size(); ++g) {
+    const std::uint32_t c = spring_count_[g];
+    spring_count_[g] = total;
+    total += c;
+  }
+  spring_count_[bodies_.size()] = total;
+  std::vector<Spring>& next = springs_next_;
+  next.resize(total);
+  spring_keys_.resize(total);
+  spring_first_.resize(bodies_.size() + 1);
+#pragma omp parallel
+  {
+    const auto [lo, hi] = owned_range();
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {
+      const std::size_t g = static_cast<std::size_t>(order_[i]);
+      auto& out = springs_out_[g];
+      const std::size_t at = spring_count_[g];
+      std::copy(out.begin(), out.end(), next.begin() + static_cast<std::ptrdiff_t>(at));
+      for (std::size_t k = 0; k < out.size(); ++k) spring_keys_[at + k] = out[k].key;
+      spring_first_[g] = static_cast<std::uint32_t>(at);
+      out.clear();
+    }
+  }
+  spring_first_[bodies_.size()] = total;
+  springs_.swap(next);
+  return true;
 }
 
 }  // namespace grainpack::dem

@@ -128,6 +128,10 @@ class System {
   // Skip, between flight boundaries, the sphere tests of grain pairs that nothing can bring into
   // touch before the next (on by default; the results must not change: tests compare the two).
   void skip_far_pairs(bool on) { skip_far_pairs_ = on; }
+  // Merge the contact records on the threads where that applies (on by default; the results
+  // must not change: tests compare the two), and how many steps did.
+  void merge_springs_in_place(bool on) { merge_in_place_ = on; }
+  std::int64_t steps_merged_in_place() const { return steps_merged_in_place_; }
 
   // World positions of grain g's contact spheres.
   void sphere_positions(std::size_t g, std::vector<Eigen::Vector3d>& out) const;
@@ -300,6 +304,8 @@ class System {
   bool par_ = true;
   bool move_every_sphere_ = false;
   bool skip_far_pairs_ = true;
+  bool merge_in_place_ = true;
+  std::int64_t steps_merged_in_place_ = 0;
   // Multirate: flights last flight_steps_ steps; per grain, the step at which its flight ends
   // (not flying when <= the step count); near_: something can touch the grain within the
   // coming flight (written by the boundary step's force pass); cut_short_: a flier was touched.
@@ -343,6 +349,8 @@ class System {
   // normal speed, > 0 separating) when it first touches; the case's own without lubrication.
   double contact_damping_ratio(const Spring* stored, double vn) const;
   void merge_springs();
+  bool merge_springs_in_place();           // merge_springs' threaded path, where it applies
+  std::vector<std::uint32_t> spring_count_;  // scratch: per grain, its records this step, then their offset
 };
 
 // Walls in contact keys: grain index kWallBase + w (w = 0..4: x = 0, x = Lx, y = 0, y = Ly, floor).

@@ -105,6 +105,32 @@ TEST(ThreadsTest, SlabsMoveHalfWayTowardsEqualBusyTimes) {
   EXPECT_EQ(rebalanced_split(Split{0, 1000}, {1.0, 1.0}), (Split{0, 1000}));
 }
 
+// The contact records merged on the threads (a bed with nothing asleep) or by the one serial
+// merge: the same records, so the same grains bit for bit.
+TEST(ThreadsTest, RecordsMergedOnTheThreadsAreThoseOfTheSerialMerge) {
+  Case c = test::small_dendrite_case();
+  c.friction = 0.3;
+  c.wall_friction = 0.3;
+  c.sleep = false;
+  const int steps = 6000;
+  auto run = [&](bool in_place) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(2);
+    System s(c, make_template(c));
+    s.merge_springs_in_place(in_place);
+    s.initialise();
+    for (int k = 0; k < steps; ++k) s.step();
+    omp_set_num_threads(before);
+    return s;
+  };
+  const System threaded = run(true), serial = run(false);
+  ASSERT_GT(threaded.steps_merged_in_place(), steps / 4) << "the threaded merge hardly ran";
+  EXPECT_EQ(serial.steps_merged_in_place(), 0);
+  ASSERT_GT(threaded.stats().contact_evals, 0);
+  test::expect_same_grains(threaded, serial);
+  EXPECT_EQ(threaded.stats().contact_evals, serial.stats().contact_evals);
+}
+
 // number_by_x relabels the placed grains in lateral order, so that each thread's slab is one
 // stretch of every per-grain array: the same poses, the labels sorted by (wrapped) x.
 TEST(ThreadsTest, NumberingByXRelabelsThePlacementInLateralOrder) {
