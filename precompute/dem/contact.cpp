@@ -256,14 +256,12 @@ void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl,
 // its pairs in its own list's order, whatever the threads: the sums do not depend on them.
 template <bool kAll>
 void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_out, double& max_ovl, std::int64_t& n_contacts) {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   pair_out_.resize(bodies_.size());
   const bool implicit = implicit_ && !kAll;  // damp_ is sized by step()
   if (implicit) pair_damp_.resize(bodies_.size());
   // A flier takes no part in the steps of its flight: its partners evaluate its pairs, as a
-  // sleeper's. (idle_: a dense copy of that, read for every candidate of every grain.)
-  idle_.resize(bodies_.size());
-  for (std::ptrdiff_t g = 0; g < n; ++g) idle_[g] = !kAll && (bodies_[g].asleep || flying_[g]);
+  // sleeper's (idle_, set by step() for its own force pass; nothing is idle in an evaluation).
+  if (kAll) idle_.assign(bodies_.size(), 0);
   auto moves = [&](std::size_t a) { return !idle_[a]; };
   auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || idle_[b]; };
   if (reverse_version_ != candidates_version_) build_reverse_index();

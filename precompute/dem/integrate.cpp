@@ -18,12 +18,36 @@ using Eigen::Vector3d;
 
 void System::step() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
+  // Each grain's flags for the step (fliers sit it out; idle_: asleep or flying, read for every
+  // candidate of every grain) and the liquid's slab inputs (the positions and velocities at the
+  // step's start), written by the thread that owns the grain: read serially, every grain's state
+  // would cross to the main thread's core each step. This pass threads as the last step did.
+  const bool hindered = liquid_.on && case_.hindered;
+  idle_.resize(bodies_.size());
+  if (hindered) {
+    slab_z_.resize(bodies_.size());
+    slab_vz_.resize(bodies_.size());
+  }
+  int n_flying = 0, n_awake = 0;
+#pragma omp parallel reduction(+ : n_flying, n_awake) if (par_)
+  {
+    const auto [lo, hi] = owned_range();
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {
+      const std::size_t g = static_cast<std::size_t>(order_[i]);
+      const Body& b = bodies_[g];
+      flying_[g] = flying(g);
+      n_flying += flying_[g];
+      n_awake += !b.asleep;
+      idle_[g] = b.asleep || flying_[g];
+      if (hindered) {
+        slab_z_[g] = b.x.z();
+        slab_vz_[g] = b.v.z();
+      }
+    }
+  }
   // A fork/join costs microseconds, and far more when cores are shared: below a few thousand
   // awake contact spheres the step runs on one thread.
-  // Fliers sit the step out.
-  int n_flying = 0;
-  for (std::ptrdiff_t g = 0; g < n; ++g) n_flying += flying_[g] = flying(static_cast<std::size_t>(g));
-  par_ = static_cast<std::int64_t>(n_awake() - n_flying) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
+  par_ = static_cast<std::int64_t>(n_awake - n_flying) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
   stats_.threaded_steps += par_;
   begin_flights();
 #pragma omp parallel if (par_)
@@ -68,14 +92,8 @@ void System::step() {
                              "): contacts too soft or time step too large; raise kn_n_m or lower dt_fraction");
   const double decay = case_.drag_time_s > 0 ? std::exp(-dt_ / case_.drag_time_s) : 1.0;
   const double weight = liquid_.buoyant_weight;
-  if (liquid_.on && case_.hindered) {
+  if (hindered) {
     // The liquid's voidage and velocity from this step's grain positions and velocities.
-    slab_z_.resize(bodies_.size());
-    slab_vz_.resize(bodies_.size());
-    for (std::size_t g = 0; g < bodies_.size(); ++g) {
-      slab_z_[g] = bodies_[g].x.z();
-      slab_vz_[g] = bodies_[g].v.z();
-    }
     slabs_.build(slab_z_, slab_vz_, tmpl_.volume, case_.domain_m[0] * case_.domain_m[1], case_.slab_height_d * case_.d_env_m);
   }
   const double Rb = tmpl_.bounding_radius;
@@ -89,7 +107,10 @@ void System::step() {
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
       const std::ptrdiff_t g = order_[i];
       Body& b = bodies_[g];
-      if (b.asleep || flying_[g]) continue;
+      if (b.asleep || flying_[g]) {
+        if (b.asleep) grain_ke_[g] = 0;  // a sleeper holds none (the sum below reads every grain)
+        continue;
+      }
       // Nothing can touch a free grain before the next boundary: it flies there in one step.
       const bool flies = classify_ && !near_[g] && !near_walls(static_cast<std::size_t>(g), flight_reach_);
       if (flies) {
@@ -159,7 +180,7 @@ void System::step() {
   // The kinetic energy after the step, summed in grain order (the stop test reads it; sleepers
   // hold none).
   step_ke_ = 0;
-  for (std::ptrdiff_t g = 0; g < n; ++g) step_ke_ += bodies_[g].asleep ? 0.0 : grain_ke_[g];
+  for (std::ptrdiff_t g = 0; g < n; ++g) step_ke_ += grain_ke_[g];
   if (par_) balance_threads();
   ++stats_.steps;
   stats_.time += dt_;
