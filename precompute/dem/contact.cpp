@@ -530,7 +530,7 @@ void System::merge_springs() {
 // step, instead of all passing through the main thread's. Returns false, changing nothing, where
 // a grain sleeps or a record is keyed on another grain (a sleeping or flying partner's).
 bool System::merge_springs_in_place() {
-  spring_count_.resize(bodies_.size() + 1);
+  spring_count_.resize(bodies_.size());
   bool ok = true;
 #pragma omp parallel reduction(&& : ok)
   {
@@ -551,7 +551,6 @@ bool System::merge_springs_in_place() {
     spring_count_[g] = total;
     total += c;
   }
-  spring_count_[bodies_.size()] = total;
   std::vector<Spring>& next = springs_next_;
   next.resize(total);
   spring_keys_.resize(total);

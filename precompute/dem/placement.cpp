@@ -110,11 +110,8 @@ void System::initialise() {
       throw std::runtime_error("random sequential addition placed only " + std::to_string(g) + " of " +
                                std::to_string(n) + " grains: enlarge domain_m or fill_height_m");
   }
-  if (case_.number_by_x) {
-    const double lx = L[0];
-    auto wrapped_x = [&](const Body& b) { return periodic_ ? b.x.x() - lx * std::floor(b.x.x() / lx) : b.x.x(); };
-    std::stable_sort(bodies_.begin(), bodies_.end(), [&](const Body& p, const Body& q) { return wrapped_x(p) < wrapped_x(q); });
-  }
+  if (case_.number_by_x)  // the threads' slabs' order (order_by_x), made the grains' own
+    std::stable_sort(bodies_.begin(), bodies_.end(), [&](const Body& p, const Body& q) { return lateral_x(p.x) < lateral_x(q.x); });
   // Release speed: at rest, at the single-grain settling speed (the grains enter the region from
   // a column long enough to reach it), or after a free fall from release_drop_m (Eq. A2): the
   // part of the column they cross unhindered is skipped, not simulated.

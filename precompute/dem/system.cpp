@@ -202,8 +202,7 @@ void System::reset_derived() {
   rebuilt_.assign(n, {});
   cell_start_.clear();  // no grain-level list yet
   springs_.clear();
-  spring_keys_.clear();
-  spring_first_.clear();
+  index_springs();
   springs_out_.assign(n, {});
   land_step_.assign(n, 0);
   flying_.assign(n, 0);

@@ -246,6 +246,7 @@ class System {
   // grain's are in its own list's order.
   std::vector<int> order_;
   void order_by_x();
+  double lateral_x(const Eigen::Vector3d& p) const;  // x, wrapped into the box when periodic (the slabs' key)
   // This thread's [lo, hi) of order_. Each loop spells out its range, clock and add_busy: a shared
   // helper taking the loop body as a lambda ran 5-11 % slower on the 1000-grain bed (A/B, one thread).
   std::pair<std::ptrdiff_t, std::ptrdiff_t> owned_range() const;
