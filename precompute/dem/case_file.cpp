@@ -129,6 +129,7 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"max_overlap_fraction", [&](const Ctx& c) { cs.max_overlap_fraction = positive(c); }},
       {"list_skin", [&](const Ctx& c) { cs.list_skin = positive(c); if (cs.list_skin > 2) c.fail("must be <= 2 (the template's cell query reaches 4 sphere radii)"); }},
       {"number_by_x", [&](const Ctx& c) { cs.number_by_x = boolean(c); }},
+      {"inertia_scale", [&](const Ctx& c) { cs.inertia_scale = positive(c); if (cs.inertia_scale < 1) c.fail("must be >= 1 (it scales the inertia up to lengthen the step)"); }},
       {"free_flight_steps", [&](const Ctx& c) { cs.free_flight_steps = integer(c, 1); if (cs.free_flight_steps > 4096) c.fail("must be <= 4096"); }},
       {"sleep", [&](const Ctx& c) { cs.sleep = boolean(c); }},
       {"sleep_speed_m_s", [&](const Ctx& c) { cs.sleep_speed_auto = c.value == "auto"; if (!cs.sleep_speed_auto) cs.sleep_speed_m_s = positive(c); }},
@@ -341,6 +342,7 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
       {"gravity_m_s2", fmt(c.gravity_m_s2)}, {"drag_time_s", fmt(c.drag_time_s)}, {"dt_fraction", fmt(c.dt_fraction)},
       {"dt_s", fmt(c.dt_s)}, {"max_overlap_fraction", fmt(c.max_overlap_fraction)}, {"list_skin", fmt(c.list_skin)},
       {"free_flight_steps", std::to_string(c.free_flight_steps)}, {"number_by_x", b(c.number_by_x)},
+      {"inertia_scale", fmt(c.inertia_scale)},
       {"sleep", b(c.sleep)}, {"sleep_speed_m_s", fmt(c.sleep_speed_m_s)}, {"sleep_force_fraction", fmt(c.sleep_force_fraction)},
       {"sleep_steps", std::to_string(c.sleep_steps)}, {"wake_speed_m_s", fmt(c.wake_speed_m_s)}, {"max_time_s", fmt(c.max_time_s)},
       {"stop_scope", c.stop_scope}, {"stop_margin_d", fmt(c.stop_margin_d)}, {"omega_m", arr(c.omega_m)},
@@ -361,7 +363,7 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
 namespace {
 bool hash_neutral(const std::string& k, const std::string& v) {
   return (k == "lateral" && v == "walls") || (k == "free_flight_steps" && v == "1") ||
-         (k == "number_by_x" && v == "false") ||
+         (k == "number_by_x" && v == "false") || (k == "inertia_scale" && v == "1") ||
          (k == "implicit_dashpot" && v == "false");
 }
 }  // namespace

@@ -64,6 +64,11 @@ struct Case {
   // lateral slabs, so their grains then sit in separate stretches of every per-grain array.
   // The same initial state relabelled; the trajectory changes (chaotically) from false.
   bool number_by_x = false;
+  // Density scaling, the quasi-static DEM device: the grains' inertia (mass, added mass and
+  // moments of inertia) times this, their weight, buoyancy, drag and wet restitution unchanged.
+  // The contact time and so the step grow as its square root; static overlaps do not change.
+  // The dynamics then run at St x inertia_scale (recorded in the result as effective_stokes).
+  double inertia_scale = 1;
   // sleeping and stopping
   bool sleep = true;
   double sleep_speed_m_s = 2e-4;   // a grain sleeps after sleep_steps below this speed ...

@@ -103,6 +103,10 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
                    {"v_sed_from", gr.free_fall ? "free fall, Eq. A2" : "settling, Eq. A1"}, {"friction", c.friction},
                    {"wall_friction", c.wall_friction}, {"rolling_friction", c.rolling_friction}, {"restitution_dry", c.restitution},
                    {"chi", r.chi}};
+    if (c.inertia_scale != 1) {  // density scaling: the dynamics' own St
+      o["groups"]["inertia_scale"] = c.inertia_scale;
+      o["groups"]["effective_stokes_number"] = gr.stokes * c.inertia_scale;
+    }
   }
   o["run"] = {{"steps", r.steps}, {"sim_time_s", r.sim_time}, {"wall_time_s", r.wall_time}, {"dt_s", r.dt},
               {"max_overlap_fraction", r.max_overlap_frac}, {"max_unbalanced_force_over_weight", r.max_unbalanced},

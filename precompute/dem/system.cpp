@@ -38,6 +38,12 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   point_grain_ = tmpl_.spheres.size() == 1 && tmpl_.spheres[0].pos.squaredNorm() == 0 && tmpl_.clusters.size() == 1 &&
                  tmpl_.clusters[0].centre.squaredNorm() == 0;
   liquid_ = make_liquid(case_, tmpl_.volume);
+  // Density scaling: every inertia the forces accelerate, not the forces (weight and buoyancy
+  // stay in liquid_.buoyant_weight, the drag and the impact Stokes number of the wet
+  // restitution stay on the physical grain).
+  mass_ *= case_.inertia_scale;
+  inertia_ *= case_.inertia_scale;
+  liquid_.translational_mass *= case_.inertia_scale;
   m_trans_ = liquid_.translational_mass;  // = mass_ without a liquid
   // A contact at lever arm R sees the mass 1 / (1/m + R^2/I): a tip contact of a dendrite sees
   // a fraction of the grain mass, so the step is set by it.

@@ -91,6 +91,56 @@ TEST(LiquidTest, GrainRestsOnTheFloorUnderItsBuoyantWeight) {
   EXPECT_NEAR(s.mass() * c.gravity_m_s2 / s.buoyant_weight(), 1 / (1 - 1262.0 / 1391.0), 1e-9);
 }
 
+// Density scaling (inertia_scale = s) multiplies what the forces accelerate, never the forces:
+// the step grows by sqrt(s), the Stokes relaxation time by s, and the terminal speed and the
+// static overlap of a resting grain stay those of the physical grain.
+TEST(InertiaScaleTest, ScalesTheRelaxationTimeAndTheStepNotTheForces) {
+  Case c = sphere_in("glycerol");
+  c.drag_law = "stokes";  // linear: the exact drag step gives v(t) in closed form
+  const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.d_env_m, 3));
+  const double beta = 3 * kPi * c.fluid_viscosity_pa_s * c.d_env_m, tau = l.translational_mass / beta;
+  const double vt = l.buoyant_weight / beta;
+  System ref(c, make_sphere(c.d_env_m));
+  for (double scale : {10.0, 100.0}) {
+    Case cs = c;
+    cs.inertia_scale = scale;
+    System s(cs, make_sphere(cs.d_env_m));
+    EXPECT_NEAR(s.dt() / ref.dt(), std::sqrt(scale), 1e-12) << scale;
+    EXPECT_NEAR(s.buoyant_weight() / ref.buoyant_weight(), 1.0, 1e-15) << scale;
+    EXPECT_NEAR(s.mass() / ref.mass(), scale, 1e-12) << scale;
+    s.initialise();
+    s.bodies()[0].x = Vector3d(0.05, 0.05, 9.0);
+    s.bodies()[0].v.setZero();
+    for (int k = 1; k <= 5; ++k) {
+      s.step();
+      EXPECT_NEAR(-s.bodies()[0].v.z(), vt * -std::expm1(-k * s.dt() / (scale * tau)), 1e-12 * vt) << scale;
+    }
+  }
+  // Resting on the floor: the buoyant weight's overlap, whatever the inertia.
+  Case cf = sphere_in("glycerol");
+  cf.domain_m = {0.05, 0.05, 0.05};
+  cf.inertia_scale = 10;
+  System s(cf, make_sphere(cf.d_env_m));
+  s.initialise();
+  s.bodies()[0].x = Vector3d(0.025, 0.025, 0.5 * cf.d_env_m + 1e-4);
+  for (int k = 0; k < 100000; ++k) s.step();
+  const double kw = cf.wall_stiffness_ratio * cf.kn_n_m;
+  EXPECT_NEAR(0.5 * cf.d_env_m - s.bodies()[0].x.z(), s.buoyant_weight() / kw, 1e-3 * s.buoyant_weight() / kw);
+}
+
+TEST(InertiaScaleTest, IsCheckedAndHashNeutralAtOne) {
+  const std::string a = "shape = sphere\nn_grains = 2\ndomain_m = 0.1 0.1 0.1\n";
+  EXPECT_EQ(case_hash(parse_case(a + "inertia_scale = 1\n", "a.case")), case_hash(parse_case(a, "b.case")));
+  EXPECT_NE(case_hash(parse_case(a + "inertia_scale = 10\n", "a.case")), case_hash(parse_case(a, "b.case")));
+  try {
+    parse_case(a + "inertia_scale = 0.5\n", "s.case");
+    FAIL() << "inertia_scale below 1 accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("inertia_scale"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s.case"), std::string::npos) << e.what();
+  }
+}
+
 // Rebound of a sphere hitting the floor at normal speed v through a liquid whose viscosity gives
 // the impact Stokes number st; measured just after it leaves the floor.
 double rebound(double st, double e_dry) {
