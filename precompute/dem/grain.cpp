@@ -2,13 +2,17 @@
 // Grain templates for the DEM.
 #include "grain.hpp"
 
+#include <omp.h>
+
 #include <map>
 #include <mutex>
 #include <tuple>
+#include <unordered_map>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -195,9 +199,29 @@ std::vector<Face> dendrite_faces(double h) {
 // placed. inset = 1: internally tangent (the paper); inset = 0: centred on the surface.
 std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r, double inset) {
   std::vector<Vector3d> out;
+  // The accepted centres hashed on a grid of cell 2r: a candidate closer than 2r to one of them
+  // has it in its own cell or the 26 around (the same test as against every centre, faster).
+  const double cell = 2 * r;
+  std::unordered_map<std::uint64_t, std::vector<int>> grid;
+  auto cell_key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+    constexpr std::int64_t off = 1 << 20;
+    return (static_cast<std::uint64_t>(x + off) << 42) | (static_cast<std::uint64_t>(y + off) << 21) | static_cast<std::uint64_t>(z + off);
+  };
+  auto cell_index = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
+  auto accept = [&](const Vector3d& c) {
+    grid[cell_key(cell_index(c.x()), cell_index(c.y()), cell_index(c.z()))].push_back(static_cast<int>(out.size()));
+    out.push_back(c);
+  };
   auto far_enough = [&](const Vector3d& c) {
-    for (const auto& o : out)
-      if ((o - c).squaredNorm() < 4 * r * r * (1 - 1e-9)) return false;
+    const std::int64_t ix = cell_index(c.x()), iy = cell_index(c.y()), iz = cell_index(c.z());
+    for (std::int64_t x = ix - 1; x <= ix + 1; ++x)
+      for (std::int64_t y = iy - 1; y <= iy + 1; ++y)
+        for (std::int64_t z = iz - 1; z <= iz + 1; ++z) {
+          const auto it = grid.find(cell_key(x, y, z));
+          if (it == grid.end()) continue;
+          for (int k : it->second)
+            if ((out[k] - c).squaredNorm() < 4 * r * r * (1 - 1e-9)) return false;
+        }
     return true;
   };
   auto inside_pyramid = [&](const Vector3d& c, int pyr) {
@@ -210,7 +234,7 @@ std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r,
     const Vector3d axis = f.apex.normalized();
     // Tip sphere on the axis at distance inset r from the face planes.
     const double s = (f.offset - inset * r) / f.normal.dot(axis);
-    if (s > 0) out.push_back(s * axis);
+    if (s > 0) accept(s * axis);
   }
   std::vector<std::pair<double, Vector3d>> cand;
   for (const auto& f : faces) {
@@ -238,7 +262,7 @@ std::vector<Vector3d> dendrite_centres(const std::vector<Face>& faces, double r,
   }
   std::stable_sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [d, c] : cand)
-    if (far_enough(c)) out.push_back(c);
+    if (far_enough(c)) accept(c);
   return out;
 }
 
@@ -294,21 +318,33 @@ GrownVolume dendrite_contact_volume(double theta_rad, int n_target, double inset
   };
   // Stratified sampling (one jittered point per cell of an n^3 grid over the bounding cube):
   // only points where the two shapes differ count, so the error is that of the shell.
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
+  // The planes are shared out among the threads; each thread's generator skips to its first
+  // plane's draws (one engine call a coordinate), so the points and the counts are those of the
+  // serial loop whatever the number of threads.
   const double step = 2 * L / n_per_axis;
   long added = 0, removed = 0;
-  for (int iz = 0; iz < n_per_axis; ++iz)
-    for (int iy = 0; iy < n_per_axis; ++iy)
-      for (int ix = 0; ix < n_per_axis; ++ix) {
-        const Vector3d p(-L + (ix + u(rng)) * step, -L + (iy + u(rng)) * step, -L + (iz + u(rng)) * step);
-        const bool env = inside_dendrite_envelope(p, h);
-        // The contact shape: the spheres, and the envelope deeper than their centres (behind them).
-        bool contact = in_sphere(p);
-        if (!contact && env) contact = surface_distance(p, faces) > depth;
-        added += contact && !env;
-        removed += env && !contact;
-      }
+#pragma omp parallel reduction(+ : added, removed)
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const int z0 = static_cast<int>(static_cast<long>(n_per_axis) * t / nt);
+    const int z1 = static_cast<int>(static_cast<long>(n_per_axis) * (t + 1) / nt);
+    std::mt19937_64 rng(seed);
+    rng.discard(3ULL * static_cast<unsigned long long>(n_per_axis) * static_cast<unsigned long long>(n_per_axis) *
+                static_cast<unsigned long long>(z0));
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int iz = z0; iz < z1; ++iz)
+      for (int iy = 0; iy < n_per_axis; ++iy)
+        for (int ix = 0; ix < n_per_axis; ++ix) {
+          const double jz = u(rng), jy = u(rng), jx = u(rng);  // the draw order of the runs of record
+          const Vector3d p(-L + (ix + jx) * step, -L + (iy + jy) * step, -L + (iz + jz) * step);
+          const bool env = inside_dendrite_envelope(p, h);
+          // The contact shape: the spheres, and the envelope deeper than their centres (behind them).
+          bool contact = in_sphere(p);
+          if (!contact && env) contact = surface_distance(p, faces) > depth;
+          added += contact && !env;
+          removed += env && !contact;
+        }
+  }
   const double v_env = detail::dendrite_shape(theta_rad).volume, cellv = step * step * step;
   const double diff = double(added - removed) * cellv / v_env;
   // Bound of the stratified estimate: the Bernoulli error of the differing points.

@@ -2,6 +2,7 @@
 // The DEM engine on scenes of a few grains: contact law, statics, contact geometry,
 // conservation, set-up, tessellation, restart, sleeping and the stop rules.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <chrono>
 #include <cmath>
@@ -193,6 +194,21 @@ TEST(ContactGeometryTest, ContactVolumeFallsWithTheInsetAndCanBeMatched) {
   EXPECT_GT(matched, 0.25);
   EXPECT_LT(matched, 0.75);
   EXPECT_NEAR(dendrite_contact_volume(theta, 300, matched).ratio, 1.0, 0.01);
+}
+
+// The stratified estimate runs its planes on the threads, each skipping its generator to its
+// first plane: the sampled points, and so the estimate, are the same on any number of threads.
+TEST(ContactGeometryTest, ContactVolumeIsTheSameOnAnyNumberOfThreads) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = dendrite_contact_volume(kPi / 4, 300, 0.5, 61);
+  for (int threads : {2, 3}) {
+    omp_set_num_threads(threads);
+    const auto many = dendrite_contact_volume(kPi / 4, 300, 0.5, 61);
+    EXPECT_EQ(many.ratio, one.ratio) << threads;
+    EXPECT_EQ(many.se, one.se) << threads;
+  }
+  omp_set_num_threads(saved);
 }
 
 TEST(ConservationTest, MomentumWithoutWallsAndGravity) {
