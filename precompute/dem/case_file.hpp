@@ -67,7 +67,7 @@ struct Case {
   // Density scaling, the quasi-static DEM device: the grains' inertia (mass, added mass and
   // moments of inertia) times this, their weight, buoyancy, drag and wet restitution unchanged.
   // The contact time and so the step grow as its square root; static overlaps do not change.
-  // The dynamics then run at St x inertia_scale (recorded in the result as effective_stokes).
+  // The dynamics then run at St x inertia_scale (recorded in the result as effective_stokes_number).
   double inertia_scale = 1;
   // sleeping and stopping
   bool sleep = true;
