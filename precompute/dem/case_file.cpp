@@ -278,6 +278,18 @@ Case parse_case(const std::string& text, const std::string& name) {
     Ctx w{name, line, "omega", ""};
     w.fail("region must have x0 < x1, y0 < y1, z0 < z1");
   }
+  // A given Omega lies in the domain laterally; a relative 1e-5 over is the rounding of a width
+  // given in diameters (14.1421 d), which the measurement clips.
+  const double tol = 1e-5 * std::max(cs.domain_m[0], cs.domain_m[1]);
+  const bool omega_given = key_line.count("omega_d") || key_line.count("omega_m");
+  if (omega_given && (o[0] < -tol || o[1] > cs.domain_m[0] + tol || o[2] < -tol || o[3] > cs.domain_m[1] + tol)) {
+    const std::string k = key_line.count("omega_d") ? "omega_d" : "omega_m";
+    char msg[240];
+    std::snprintf(msg, sizeof msg, "reaches outside the domain in x or y (x %.9g to %.9g m, y %.9g to %.9g m; domain_m %.9g x %.9g m)",
+                  o[0], o[1], o[2], o[3], cs.domain_m[0], cs.domain_m[1]);
+    Ctx w{name, key_line.count(k) ? key_line[k] : line, k, ""};
+    w.fail(msg);
+  }
   return cs;
 }
 

@@ -568,6 +568,10 @@ TEST(CaseFileTest, ErrorsNameLineKeyAndValue) {
   EXPECT_NE(msg("n_grains = 100000000\n").find("n_grains = '100000000': must be <= 1048567"), std::string::npos);
   EXPECT_NE(msg("shape = dendrite\ntheta_deg = 5\n").find("theta_deg = '5': must be >= 10"), std::string::npos);
   EXPECT_EQ(case_error("\xEF\xBB\xBF" + complete("shape = sphere\n")), "accepted");  // a byte-order mark is not part of a key
+  // Omega reaching outside the domain laterally; the rounding of a width in diameters passes.
+  EXPECT_NE(msg("omega_m = 0 0.2 0 0.1 0 0.05\n").find("c.case:1: omega_m = '': reaches outside the domain in x or y"), std::string::npos)
+      << msg("omega_m = 0 0.2 0 0.1 0 0.05\n");
+  EXPECT_EQ(msg("d_env_m = 7.7e-3\ndomain_m = 0.108894 0.108894 0.2\nlateral = periodic\nomega_d = 0 14.1421 0 14.1421 1.5 3.5\n"), "accepted");
 }
 
 TEST(CaseFileTest, RequiredKeysAreRequired) {

@@ -89,6 +89,24 @@ TEST(PeriodicTest, CellsTileThePeriodicBoxWithCentresOutsideIt) {
   EXPECT_EQ(r.n_cells, 300);
 }
 
+// A region a hair wider than the periodic box (omega_d = 14.1421 d in a 14.1421 d box: 1.7e-7 m
+// over), and a centre in the overhang: every centre counted once, and no crash (voro++
+// dereferenced a null image block here before the region was clipped to the box).
+TEST(PeriodicTest, RegionPastThePeriodicWidthCountsEachCellOnce) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 0.05);
+  std::vector<Vector3d> c;
+  for (int k = 0; k < 300; ++k) c.emplace_back(u(rng), u(rng), 0.001 + 0.048 * u(rng) / 0.05);
+  c.emplace_back(1e-9, 0.02, 0.025);        // within the overhang of x = L, once wrapped
+  c.emplace_back(0.03, 0.05 - 1e-9, 0.02);  // and below the overhang of y = 0
+  const std::array<double, 3> L = {0.05, 0.05, 0.05};
+  const auto whole = packing_in_box(c, 1e-7, L, {0, 0.05, 0, 0.05, 0, 0.05}, 1, true);
+  const auto over = packing_in_box(c, 1e-7, L, {-1.7e-7, 0.05 + 1.7e-7, -1.7e-7, 0.05 + 1.7e-7, 0, 0.05}, 1, true);
+  EXPECT_EQ(whole.n_cells, 302);
+  EXPECT_EQ(over.n_cells, 302);
+  EXPECT_EQ(over.g, whole.g);
+}
+
 TEST(PeriodicTest, ResumedRunAcrossTheEdgeEqualsUninterruptedRun) {
   Case c = periodic_box(30);
   c.gravity_m_s2 = 9.81;
