@@ -287,7 +287,7 @@ Case parse_case(const std::string& text, const std::string& name) {
     char msg[240];
     std::snprintf(msg, sizeof msg, "reaches outside the domain in x or y (x %.9g to %.9g m, y %.9g to %.9g m; domain_m %.9g x %.9g m)",
                   o[0], o[1], o[2], o[3], cs.domain_m[0], cs.domain_m[1]);
-    Ctx w{name, key_line.count(k) ? key_line[k] : line, k, ""};
+    Ctx w{name, key_line[k], k, ""};
     w.fail(msg);
   }
   return cs;

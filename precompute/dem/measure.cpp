@@ -41,9 +41,12 @@ RegionPacking packing_in_box(const std::vector<Eigen::Vector3d>& centres, double
   // A periodic direction holds the whole width once: a region reaching past [0, L] (an omega_d
   // of 14.1421 d is 1.7e-7 m wider than a 14.1421 d box) would loop over image blocks, where
   // voro++'s compute_cell dereferences a null block as soon as a centre sits in the overhang.
-  const double x0 = periodic_xy ? std::max(box[0], 0.0) : box[0], x1 = periodic_xy ? std::min(box[1], L[0]) : box[1];
-  const double y0 = periodic_xy ? std::max(box[2], 0.0) : box[2], y1 = periodic_xy ? std::min(box[3], L[1]) : box[3];
-  loop.setup_box(x0, x1, y0, y1, box[4], box[5], true);
+  std::array<double, 6> b = box;
+  if (periodic_xy) {
+    b[0] = std::max(b[0], 0.0), b[1] = std::min(b[1], L[0]);
+    b[2] = std::max(b[2], 0.0), b[3] = std::min(b[3], L[1]);
+  }
+  loop.setup_box(b[0], b[1], b[2], b[3], b[4], b[5], true);
   voro::voronoicell cell;
   std::vector<double> vols;
   if (loop.start()) do {
