@@ -20,6 +20,9 @@ option(GRAINPACK_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, GSL)
 option(GRAINPACK_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(GRAINPACK_BUILD_FORTRAN "Build the Fortran module" ON)
 option(GRAINPACK_BUILD_PYTHON "Build the grainpack Python package (needs pybind11 and python3-dev; on if found)" ON)
+# Only scripts/sanitizers.sh sets it, for tests/reliability/sanitizers_fail.sh: the kind of fault
+# built into tests/reliability/planted_fault_test.cpp.
+set(GRAINPACK_PLANTED_FAULT "" CACHE STRING "A sanitizer fault planted for the fault tests (empty: none)")
 option(GRAINPACK_CPU_DISPATCH "Clone the lookup loop for AVX2 and pick one at load (off for ThreadSanitizer, whose runtime is not up when the clone resolver runs)" ON)
 # The family DEM tables (tables/README.md) are compiled in where they exist; the default table
 # is the dendritic one then, and Eq. (11) sampled (a correlation) until it does.

@@ -8,7 +8,10 @@
 
 #include "case_file.hpp"
 
+#include "planted_faults.hpp"  // empty unless GP_FUZZ_PLANTED_FAULTS
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  gp_fuzz_planted_fault(data, size);
   try {
     const auto c = grainpack::dem::parse_case(std::string(reinterpret_cast<const char*>(data), size), "fuzz.case");
     (void)grainpack::dem::case_hash(c);

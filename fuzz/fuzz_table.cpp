@@ -8,7 +8,10 @@
 #include "errors.hpp"
 #include "table.hpp"
 
+#include "planted_faults.hpp"  // empty unless GP_FUZZ_PLANTED_FAULTS
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  gp_fuzz_planted_fault(data, size);
   try {
     grainpack::detail::parse_table(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.csv");
   } catch (const grainpack::detail::FormatError&) {

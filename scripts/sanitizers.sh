@@ -5,10 +5,16 @@
 # up); AddressSanitizer with UndefinedBehaviorSanitizer on the unit, physics, demo and DEM tests
 # (the DEM's, with OpenMP on two threads, ~2-6 min).
 #   scripts/sanitizers.sh [tsan|asan|all]
+# GP_SANITIZER_PLANT=race|heap_overflow|use_after_free|signed_overflow|leak builds and runs only
+# tests/reliability/planted_fault_test.cpp with that fault, through the same stages, in
+# build-{tsan,asan}-plant/: tests/reliability/sanitizers_fail.sh checks that each fails the script.
 set -eu
 cd "$(dirname "$0")/.."
 which=${1:-all}
+plant=${GP_SANITIZER_PLANT:-}
 common="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINPACK_BUILD_BENCH=OFF -DGRAINPACK_BUILD_FORTRAN=OFF -DGRAINPACK_BUILD_PYTHON=OFF"
+suffix=""
+[ -n "$plant" ] && { common="$common -DGRAINPACK_PLANTED_FAULT=$plant"; suffix="-plant"; }
 # The flags go in through the environment, which a first configure reads (CFLAGS, CXXFLAGS, LDFLAGS).
 configure() {
   dir=$1 san=$2
@@ -17,16 +23,26 @@ configure() {
   # shellcheck disable=SC2086
   CFLAGS="$san" CXXFLAGS="$san" LDFLAGS="$san" cmake -S . -B "$dir" $common "$@" > /dev/null
 }
+# Builds the test programs and runs each; the first that fails (a sanitizer report exits
+# non-zero) stops the script with its status. With a planted fault only its test is built.
+run_tests() {
+  dir=$1
+  shift
+  [ -n "$plant" ] && set -- planted_fault_test
+  cmake --build "$dir" -j2 --target "$@"
+  for t in "$@"; do
+    echo "sanitizers: $dir/tests/$t"
+    "$dir/tests/$t" --gtest_brief=1 || { status=$?; echo "sanitizers: $t FAILED under $dir (exit status $status)" >&2; exit "$status"; }
+  done
+}
 if [ "$which" = tsan ] || [ "$which" = all ]; then
-  configure build-tsan "-fsanitize=thread" -DGRAINPACK_CPU_DISPATCH=OFF -DGRAINPACK_BUILD_PRECOMPUTE=OFF
-  cmake --build build-tsan -j2 --target unit_tests
-  TSAN_OPTIONS="halt_on_error=1" build-tsan/tests/unit_tests --gtest_brief=1
+  configure "build-tsan$suffix" "-fsanitize=thread" -DGRAINPACK_CPU_DISPATCH=OFF -DGRAINPACK_BUILD_PRECOMPUTE=OFF
+  export TSAN_OPTIONS="halt_on_error=1"
+  run_tests "build-tsan$suffix" unit_tests
 fi
 if [ "$which" = asan ] || [ "$which" = all ]; then
-  configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-  cmake --build build-asan -j2 --target unit_tests physics_tests demo_tests dem_tests
-  export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1"
-  for t in unit_tests physics_tests demo_tests; do build-asan/tests/$t --gtest_brief=1; done
-  OMP_NUM_THREADS=2 build-asan/tests/dem_tests --gtest_brief=1
+  configure "build-asan$suffix" "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1" OMP_NUM_THREADS=2
+  run_tests "build-asan$suffix" unit_tests physics_tests demo_tests dem_tests
 fi
 echo "sanitizers: $which passed"

@@ -19,6 +19,7 @@ target_compile_options(unit_tests PRIVATE -Wno-psabi)  # 4-lane vectors by value
 grainpack_test(physics_tests physics 1 physics/geometry_test.cpp physics/hydro_test.cpp)
 target_link_libraries(physics_tests PRIVATE grainpack_approach)
 add_subdirectory(regression)
+add_subdirectory(reliability)
 add_subdirectory(consumer)
 if(GRAINPACK_BUILD_PRECOMPUTE)
   grainpack_test(dem_tests dem 2 dem/dem_test.cpp dem/friction_test.cpp dem/liquid_test.cpp dem/periodic_test.cpp dem/free_flight_test.cpp
