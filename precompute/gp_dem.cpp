@@ -17,6 +17,7 @@
 #include "dem/measure.hpp"
 #include "dem/run.hpp"
 #include "dem/system.hpp"
+#include "file_io.hpp"
 
 namespace {
 
@@ -55,8 +56,7 @@ void cmd_lammps_data(const Case& c, const std::string& case_path, const std::str
   auto t = grainpack::dem::make_template(c);
   grainpack::dem::System sys(c, t);
   sys.initialise();
-  std::ofstream o(out);
-  if (!o) throw std::runtime_error(std::string(out) + ": cannot write");
+  std::ostringstream o;  // written whole at the end, or not at all
   const std::size_t ns = t.spheres.size();
   const bool clump = ns > 1;
   o.precision(12);
@@ -80,6 +80,7 @@ void cmd_lammps_data(const Case& c, const std::string& case_path, const std::str
     for (std::size_t g = 0; g < sys.bodies().size(); ++g)
       for (std::size_t k = 0; k < ns; ++k) o << id++ << ' ' << g + 1 << "\n";
   }
+  grainpack::fileio::write_file_atomic<std::runtime_error>(out, o.str());
   std::printf("wrote %s: %zu grains x %zu spheres\n", out.c_str(), sys.bodies().size(), ns);
 }
 

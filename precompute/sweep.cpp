@@ -487,7 +487,8 @@ int main(int argc, char** argv) {
     for (const auto& j : all_jobs)
       if (only.empty() || std::any_of(only.begin(), only.end(), [&](const std::string& o) { return j.name.find(o) != std::string::npos; }))
         jobs.push_back(j);
-    fs::create_directories(s.out_dir);
+    if (std::error_code ec; fs::create_directories(s.out_dir, ec), ec)
+      throw std::runtime_error(s.out_dir + ": cannot create the sweep's output folder (out_dir of " + sweep_path + "): " + ec.message());
     const std::string cmd = app.get_subcommands().front()->get_name();
     if (cmd == "case" && rank == 0) {
       const auto it = std::find_if(all_jobs.begin(), all_jobs.end(), [&](const Job& j) { return j.name == job_name; });

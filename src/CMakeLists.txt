@@ -22,6 +22,7 @@ set_target_properties(grainpack_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
 target_compile_options(grainpack_objects PRIVATE -Wall -Wextra)
 target_include_directories(grainpack_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+target_include_directories(grainpack_objects PRIVATE ${PROJECT_SOURCE_DIR}/common)  # file_io.hpp
 add_library(grainpack_core STATIC $<TARGET_OBJECTS:grainpack_objects>)
 target_include_directories(grainpack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)

@@ -2,6 +2,8 @@
 // Reader and writer of grainpack table files.
 #include "table.hpp"
 
+#include "file_io.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -299,30 +301,7 @@ std::string format_table(const TableData& t) {
 }
 
 void write_file_atomic(const std::string& path, std::string_view content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw IoError(tmp + ": cannot create: " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw IoError(tmp + ": write failed: " + why);
-    }
-    done += static_cast<std::size_t>(w);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    throw IoError(tmp + ": flush failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw IoError(path + ": rename failed: " + why);
-  }
+  fileio::write_file_atomic<IoError>(path, content);
 }
 
 void write_table_file(const std::string& path, const TableData& table) {

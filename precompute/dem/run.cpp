@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "file_io.hpp"
 #include "git_version.h"
 #include "liquid.hpp"
 #include "system.hpp"
@@ -173,12 +174,10 @@ class Trace {
     for (const auto& x : centres) z_top = std::max(z_top, x.z());
     const auto r = packing_in_box(centres, sys.grain().volume, c_.domain_m, c_.omega_m, static_cast<unsigned>(c_.seed),
                                   c_.lateral == "periodic");
-    std::ofstream o(path_, std::ios::app);
     char line[256];
     std::snprintf(line, sizeof line, "%.6f %lld %d %.6g %.6f %.6f %d %.6g\n", sys.stats().time, (long long)sys.stats().steps,
                   sys.n_awake(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells, z_top);
-    o << line;
-    if (!o) throw std::runtime_error(path_ + ": cannot append to the trace");
+    fileio::append_to_file<std::runtime_error>(path_, line);  // whole lines only, or an error
   }
   const Case& c_;
   std::string path_;

@@ -18,3 +18,16 @@ endif()
 add_test(NAME reliability.sanitizers_fail_on_planted_faults
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers_fail.sh ${CMAKE_CURRENT_BINARY_DIR}/sanitizers_fail)
 set_tests_properties(reliability.sanitizers_fail_on_planted_faults PROPERTIES LABELS reliability TIMEOUT 900 PROCESSORS 1)
+# Every writer under file-system faults: the shim fails the Nth write, fsync, rename or open; a
+# full 64 KiB tmpfs, a read-only one and a removed folder (tmpfs mounts need root; without them
+# those cases say SKIPPED). --quick: a few N per call kind (the full sweep: docs/reliability.md).
+add_library(fault_shim MODULE fault_shim.c)
+target_link_libraries(fault_shim PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(fault_shim PRIVATE -Wall -Wextra)
+if(GRAINPACK_BUILD_PRECOMPUTE AND GRAINPACK_BUILD_DEMO AND GRAINPACK_BUILD_TOOLS)
+  add_test(NAME reliability.file_system_faults
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fs_faults.py $<TARGET_FILE:fault_shim> $<TARGET_FILE:gp_dem>
+            $<TARGET_FILE:gp_sweep> $<TARGET_FILE:grainpack_cli> $<TARGET_FILE:mushy1d> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/fs_faults --quick)
+  set_tests_properties(reliability.file_system_faults PROPERTIES LABELS reliability TIMEOUT 600 PROCESSORS 1)
+endif()
