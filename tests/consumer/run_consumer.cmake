@@ -36,7 +36,7 @@ endif()
 # The demo solver, built on its own against the installed tree, runs its verification case.
 run(${CMAKE_COMMAND} -S ${DEMO_DIR} -B ${WORK_DIR}/demo -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/demo)
-run(${WORK_DIR}/demo/mushy1d verify ${DEMO_DIR}/cases/verify_kynch.case --cells 50,100)
+run(${WORK_DIR}/demo/mushy1d verify ${DEMO_DIR}/cases/verify_kynch.case --cells 50,100 --out ${WORK_DIR}/verify_out --replace)
 # pkg-config route
 file(GLOB pcdir ${prefix}/lib*/pkgconfig ${prefix}/lib/*/pkgconfig)
 set(ENV{PKG_CONFIG_PATH} "${pcdir}")

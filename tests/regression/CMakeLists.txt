@@ -111,8 +111,10 @@ endif()
 if(GRAINPACK_BUILD_DEMO)
   subcommand_help_tests(mushy1d run ingot verify)
   list(APPEND program_errors
-    "mushy1d|demo_cells_zero|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells 0|not in range 4 to 10000000"
-    "mushy1d|demo_cells_text|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells abc|abc"
+    "mushy1d|demo_cells_zero|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells 0|--cells 0: '0' is not an integer from 4 to 10000000"
+    "mushy1d|demo_cells_text|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells abc|--cells abc: 'abc' is not an integer from 4 to 10000000"
+    "mushy1d|demo_cells_empty_item|verify ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --cells 100,,200|--cells 100,,200: item 2 is empty"
+    "mushy1d|demo_out_is_a_file|run ${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case --out ${PROJECT_SOURCE_DIR}/README.md|README.md: the output folder is a file"
     "mushy1d|demo_unknown_option|run ${PROJECT_SOURCE_DIR}/demo_solver/cases/ingot.case --cfl 2|were not expected: 2 --cfl"
     "mushy1d|demo_bad_family|run ${CMAKE_CURRENT_SOURCE_DIR}/ingot_bad_family.case|table_family = 'hexapod': must be any, dendritic or globular")
 endif()
@@ -141,4 +143,10 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
   add_test(NAME regression.sweep_shared
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shared.sh $<TARGET_FILE:gp_sweep> ${CMAKE_CURRENT_BINARY_DIR}/sweep_shared)
   set_tests_properties(regression.sweep_shared PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 2)
+endif()
+if(GRAINPACK_BUILD_DEMO)
+  add_test(NAME regression.demo_output_folder
+    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:mushy1d>" "-DCASE=${PROJECT_SOURCE_DIR}/demo_solver/cases/verify_kynch.case"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/demo_output_folder" -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_outputs.cmake)
+  set_tests_properties(regression.demo_output_folder PROPERTIES LABELS regression)
 endif()

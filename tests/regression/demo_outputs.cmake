@@ -1,0 +1,22 @@
+# The demo's output folder (docs/demo_solver.md, "Outputs"): a folder holding another run's
+# outputs is refused; --replace removes them first (an old profile the new run does not write
+# goes too); a bed.csv that is a folder fails the run naming it, non-zero. EXE, CASE, WORK.
+include(${CMAKE_CURRENT_LIST_DIR}/run_ok.cmake)
+file(REMOVE_RECURSE ${WORK})
+run_ok(out ${EXE} run ${CASE} --out ${WORK}/a)
+execute_process(COMMAND ${EXE} run ${CASE} --out ${WORK}/a RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(rc EQUAL 0 OR NOT err MATCHES "holds another run's outputs .*give --replace")
+  message(FATAL_ERROR "a folder with another run's outputs is not refused (exit ${rc}): ${err}")
+endif()
+file(WRITE ${WORK}/a/profile_t0000099.000000.csv "old\n")
+file(WRITE ${WORK}/a/notes.txt "the user's own file\n")
+run_ok(out ${EXE} run ${CASE} --out ${WORK}/a --replace)
+if(EXISTS ${WORK}/a/profile_t0000099.000000.csv OR NOT EXISTS ${WORK}/a/notes.txt OR NOT EXISTS ${WORK}/a/bed.csv)
+  message(FATAL_ERROR "--replace did not remove the old outputs alone")
+endif()
+file(MAKE_DIRECTORY ${WORK}/b/bed.csv/inside)
+execute_process(COMMAND ${EXE} run ${CASE} --out ${WORK}/b --replace RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(rc EQUAL 0 OR NOT err MATCHES "bed.csv")
+  message(FATAL_ERROR "a bed.csv that is a folder: exit ${rc}: ${err}")
+endif()
+message(STATUS "bed.csv a folder: exit ${rc}: ${err}")
