@@ -8,3 +8,10 @@ target_link_libraries(interp_error PRIVATE grainpack grainpack::internal GSL::gs
 find_package(Threads REQUIRED)
 add_executable(cache_line_pingpong cache_line_pingpong.cpp)
 target_link_libraries(cache_line_pingpong PRIVATE Threads::Threads)
+if(GRAINPACK_BUILD_DEMO)
+  add_executable(demo_convergence demo_convergence.cpp)
+  target_link_libraries(demo_convergence PRIVATE mushy1d_lib)
+  # kept building and running: a smoke run of two resolutions
+  add_test(NAME bench.demo_convergence_smoke COMMAND demo_convergence 200)
+  set_tests_properties(bench.demo_convergence_smoke PROPERTIES LABELS bench)
+endif()

@@ -14,7 +14,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   add_library(grainpack_inputs INTERFACE)
   target_include_directories(grainpack_inputs INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 endif()
-add_library(mushy1d_lib STATIC mushy1d.cpp kynch.cpp)
+add_library(mushy1d_lib STATIC mushy1d.cpp kynch.cpp startup.cpp)
 target_include_directories(mushy1d_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mushy1d_lib PUBLIC grainpack::grainpack grainpack_inputs SUNDIALS::arkode_shared
                       SUNDIALS::nvecserial_shared)

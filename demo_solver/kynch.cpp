@@ -117,4 +117,14 @@ double Kynch::l1_error(const std::vector<double>& g, double t) const {
   return e;
 }
 
+double Kynch::l1_error_between(const std::vector<double>& g, double t, double z_lo, double z_hi) const {
+  const double dz = height / g.size();
+  double e = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double zc = (i + 0.5) * dz;
+    if (zc >= z_lo && zc <= z_hi) e += std::abs(g[i] - cell_average(i * dz, (i + 1) * dz, t)) * dz;
+  }
+  return e;
+}
+
 }  // namespace mushy

@@ -36,6 +36,8 @@ struct Kynch {
   double cell_average(double z0, double z1, double t) const;
   // L1 norm of (numerical - exact cell averages) over the column.
   double l1_error(const std::vector<double>& g, double t) const;
+  // The same over the cells whose centres lie in [z_lo, z_hi] (a smooth region, for its order).
+  double l1_error_between(const std::vector<double>& g, double t, double z_lo, double z_hi) const;
 
  private:
   double fan_state(double z, double t) const;  // g in the fan: -f'(g) = z / t

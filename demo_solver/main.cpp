@@ -176,7 +176,7 @@ int cmd_ingot(Config c) {
   {
     Column probe(c, t.t);
     double v0 = 0, st = 0, gp = 0;
-    probe.settling(c.d_initial_m, v0, st);
+    probe.settling(c.d_initial_m > 0 ? c.d_initial_m : c.nucleus_diameter_m, v0, st);  // the first grains: the nuclei, without a suspension
     const double chi0 = c.chi_values.front();
     double st_min = 0, st_max = 0;
     gp_table_range(t.t, nullptr, nullptr, &st_min, &st_max);

@@ -4,6 +4,7 @@
 #include "mushy1d.hpp"
 
 #include "keyvalue.hpp"
+#include "startup.hpp"
 
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
@@ -47,11 +48,12 @@ Config parse_config(const std::string& text, const std::string& name) {
     else if (key == "t_end_s") c.t_end_s = pos();
     else if (key == "output_times_s") c.output_times_s = list();
     else if (key == "scheme") { if (val != "muscl" && val != "godunov") fail("must be muscl or godunov"); c.scheme = val; }
-    else if (key == "limiter") { if (val != "vanleer" && val != "minmod") fail("must be vanleer or minmod"); c.limiter = val; }
+    else if (key == "limiter") { if (val != "vanleer" && val != "minmod" && val != "mc") fail("must be vanleer, minmod or mc"); c.limiter = val; }
     else if (key == "integrator") { if (val != "ssp3") fail("only ssp3 (explicit SSP-RK3): the CVODE option was removed, see docs/demo_solver.md"); }
     else if (key == "rtol" || key == "atol") fail("removed with integrator = cvode (the explicit step is set by cfl)");
     else if (key == "cfl") { c.cfl = pos(); }
     else if (key == "active_range") c.active_range = boolean();
+    else if (key == "floor_startup") c.floor_startup = boolean();
     else if (key == "packed_tolerance") { c.packed_tolerance = nonneg(); if (c.packed_tolerance >= 0.05) fail("must be below 0.05 (the bed's own 5% criterion)"); }
     else if (key == "rho_s_kg_m3") c.rho_s = pos();
     else if (key == "rho_l_kg_m3") c.rho_l = pos();
@@ -153,8 +155,8 @@ Column::Column(const Config& c, const gp_table* table) : cfg_(c), table_(table),
       break;  // beyond the drag correlation: the curve ends here
     }
     log_d_.push_back(ld);
-    v_curve_.push_back(v);
-    st_curve_.push_back(st);
+    log_v_.push_back(std::log(v));
+    log_st_.push_back(std::log(st));
   }
   if (log_d_.size() < 2) throw std::runtime_error("settling speed: the library's drag law holds below 1 um only for this melt");
   for (auto* v : {&d_, &v_, &gp_, &st_, &chi_in_, &st_in_, &g_out_, &demand_, &supply_, &g_bot_, &g_top_}) v->resize(cells_);
@@ -162,7 +164,25 @@ Column::Column(const Config& c, const gp_table* table) : cfg_(c), table_(table),
   active_.reserve(cells_);
   is_active_.assign(cells_, 0);
   packed_.assign(cells_, 0);
+  gp_peak_.assign(cells_, 0.0);
   hi_ = cells_;
+  const double twice = 2 * c.hindered_exponent;
+  if (twice == std::floor(twice) && twice <= 16) m_twice_ = static_cast<int>(twice);
+}
+
+double Column::hindered_power(double r) const {
+  // (1 - g/g_p)^m by multiplication for the integer and half-integer m that cases use (pow was a
+  // sixth of a run's instructions); std::pow for any other m.
+  if (m_twice_ < 0) return std::pow(r, cfg_.hindered_exponent);
+  double p = m_twice_ % 2 ? std::sqrt(r) : 1.0;
+  for (int k = 0; k < m_twice_ / 2; ++k) p *= r;
+  return p;
+}
+
+void Column::open_top(double g, double n) {
+  double v = 0, st = 0;
+  settling(std::cbrt(6.0 * g / (kPi * n)), v, st);
+  inflow_ = Inflow{true, g, n / g, v, packing_of(st, chi_at(0))};
 }
 
 double Column::cfl() const { return cfg_.cfl > 0 ? cfg_.cfl : cfg_.scheme == "muscl" ? 0.45 : 0.9; }
@@ -170,17 +190,18 @@ double Column::cfl() const { return cfg_.cfl > 0 ? cfg_.cfl : cfg_.scheme == "mu
 double Column::largest_tabulated_diameter() const { return std::exp(log_d_.back()); }
 
 void Column::settling(double d, double& v, double& st) const {
-  const double ld = std::log(std::max(d, 1e-6));
+  if (!(d > 0) || !std::isfinite(d)) throw std::runtime_error("grain diameter " + std::to_string(d) + " m: not a positive size");
+  const double ld = std::log(d);
   if (ld >= log_d_.back())
     throw std::runtime_error("grain diameter " + std::to_string(d) + " m beyond the settling curve (the library's drag law ends at " +
                              std::to_string(largest_tabulated_diameter()) + " m for this melt)");
-  const double h = log_d_[1] - log_d_[0];
-  const double s = (ld - log_d_[0]) / h;
-  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(s), log_d_.size() - 2);
-  const double w = s - i;
-  // log-log interpolation: v ~ d^2 in Stokes flow, exact there
-  v = std::exp((1 - w) * std::log(v_curve_[i]) + w * std::log(v_curve_[i + 1]));
-  st = std::exp((1 - w) * std::log(st_curve_[i]) + w * std::log(st_curve_[i + 1]));
+  const double s = (ld - log_d_[0]) / (log_d_[1] - log_d_[0]);
+  // Log-log interpolation: v ~ d^2 in Stokes flow, exact there. Below the curve's 1 um the first
+  // interval, in Stokes flow, is extended (Stokes' law), not the 1 um value held.
+  const std::size_t i = s <= 0 ? 0 : std::min<std::size_t>(static_cast<std::size_t>(s), log_d_.size() - 2);
+  const double w = s - static_cast<double>(i);
+  v = std::exp(log_v_[i] + w * (log_v_[i + 1] - log_v_[i]));
+  st = std::exp(log_st_[i] + w * (log_st_[i + 1] - log_st_[i]));
 }
 
 double Column::chi_at(double t) const {
@@ -219,10 +240,21 @@ namespace {
 // Below kEmpty a cell neither sends grains nor costs a lookup (its mass stays put: still
 // conserved); without the cut the explicit scheme's exponential tail keeps every cell active.
 constexpr double kEmpty = 1e-12;
+// Steps between the checks for packed cells and a settled column (Column::run).
+constexpr int kChunk = 10;
 
-double limited_slope(double below, double above, bool minmod) {
+enum class Limiter { vanleer, minmod, mc };
+
+double limited_slope(double below, double above, Limiter limiter) {
   if (below * above <= 0) return 0;
-  if (minmod) return std::abs(below) < std::abs(above) ? below : above;
+  switch (limiter) {
+    case Limiter::minmod: return std::abs(below) < std::abs(above) ? below : above;
+    case Limiter::mc: {  // monotonised central: the central slope, within twice either side
+      const double central = 0.5 * (below + above), cap = 2 * std::min(std::abs(below), std::abs(above));
+      return std::copysign(std::min(std::abs(central), cap), central);
+    }
+    case Limiter::vanleer: break;
+  }
   return 2 * below * above / (below + above);  // van Leer
 }
 
@@ -246,8 +278,19 @@ int Column::rhs(double t, const double* y, double* ydot) {
     is_active_[i] = g[i] > kEmpty && n[i] > 0;
     if (is_active_[i]) active_.push_back(i);
   }
+  double last_ratio = -1;  // g/n of the last cell computed: equal sizes share one settling call
+  int last = -1;
   for (int i : active_) {
-    d_[i] = std::cbrt(6.0 * g[i] / (kPi * n[i]));
+    const double ratio = g[i] / n[i];
+    if (last >= 0 && std::abs(ratio - last_ratio) <= 1e-13 * last_ratio) {
+      d_[i] = d_[last];
+      v_[i] = v_[last];
+      st_[i] = st_[last];
+      continue;
+    }
+    last_ratio = ratio;
+    last = i;
+    d_[i] = std::cbrt(6.0 / kPi * ratio);
     try {
       settling(d_[i], v_[i], st_[i]);
     } catch (const std::exception& e) {
@@ -269,22 +312,25 @@ int Column::rhs(double t, const double* y, double* ydot) {
     if (s < 0) return 1;  // recoverable: the caller reports it
     for (std::size_t k = 0; k < na; ++k) gp_[active_[k]] = g_out_[k];
   }
+  for (int i : active_) gp_peak_[i] = std::max(gp_peak_[i], gp_[i]);
   // A cell at or above its packing fraction is bed: it neither sends nor takes grains, and a
   // cell once packed stays so (packed_) whatever g_pack does later.
   auto bed = [&](int i) { return packed_[i] || (is_active_[i] && g[i] >= gp_[i]); };
   // Face states: cell averages (godunov) or limited linear reconstructions (muscl), kept in
   // [0, g_pack] so that the flux below stays defined.
-  const bool muscl = cfg_.scheme == "muscl", minmod = cfg_.limiter == "minmod";
+  const bool muscl = cfg_.scheme == "muscl";
+  const Limiter minmod = cfg_.limiter == "minmod" ? Limiter::minmod : cfg_.limiter == "mc" ? Limiter::mc : Limiter::vanleer;
   for (int i = lo; i < hi; ++i) {
     double s = 0;
     if (muscl && is_active_[i] && i > 0 && i + 1 < cells_) s = limited_slope(g[i] - g[i - 1], g[i + 1] - g[i], minmod);
+    else if (muscl && is_active_[i] && i == 0 && cells_ > 1) s = limited_slope(g[0] - gp_[0], g[1] - g[0], minmod);
     const double cap = is_active_[i] ? gp_[i] : 1.0;
     g_bot_[i] = std::clamp(g[i] - 0.5 * s, 0.0, cap);
     g_top_[i] = std::clamp(g[i] + 0.5 * s, 0.0, cap);
   }
   // Demand (what a cell can send down) and supply (what it can take) of the hindered flux
   // f(g) = g v (1 - g/g_p)^m, maximal at g* = g_p / (m + 1).
-  auto f = [m](double gg, double v, double gp) { return gg >= gp ? 0.0 : gg * v * std::pow(1.0 - gg / gp, m); };
+  auto f = [this](double gg, double v, double gp) { return gg >= gp ? 0.0 : gg * v * hindered_power(1.0 - gg / gp); };
   for (int i = lo; i < hi; ++i) {
     demand_[i] = 0;
     supply_[i] = -1;  // -1: empty cell, takes the donor's demand
@@ -296,6 +342,10 @@ int Column::rhs(double t, const double* y, double* ydot) {
     const double gstar = gp_[i] / (m + 1);
     demand_[i] = f(std::min(g_bot_[i], gstar), v_[i], gp_[i]);
     supply_[i] = f(std::max(g_top_[i], gstar), v_[i], gp_[i]);
+    // Within a forward-Euler stage of the known step, a cell takes no more than its room to its
+    // packing fraction now: bounded whatever g_pack did since (a fall of chi, the grains' St),
+    // where the reconstructed face state alone would overfill a cell whose g_pack just fell.
+    if (step_s_ > 0) supply_[i] = std::min(supply_[i], (gp_[i] - g[i]) * dz_ / step_s_);
   }
   // Downward flux through the face below cell i (face i); faces 0 (floor) and N (top) are closed,
   // and so are faces lo (top of the bed for good) and hi (nothing above sends).
@@ -306,10 +356,15 @@ int Column::rhs(double t, const double* y, double* ydot) {
     const double sup = supply_[i - 1];
     flux_[i] = sup < 0 ? dem : std::min(dem, sup);
   }
+  // An open top: the uniform suspension above sends its demand, as far as the top cell takes it.
+  if (inflow_.open && hi == cells_) {
+    const double dem = f(std::min(inflow_.g, inflow_.gp / (m + 1)), inflow_.v, inflow_.gp), sup = supply_[cells_ - 1];
+    flux_[cells_] = sup < 0 ? dem : std::min(dem, sup);
+  }
   for (int i = lo; i < hi; ++i) {
     dg[i] = (flux_[i + 1] - flux_[i]) / dz_;
     // grains carried with the volume flux: number per envelope volume of the donor cell
-    const double in = flux_[i + 1] > 0 ? flux_[i + 1] * n[i + 1] / g[i + 1] : 0.0;
+    const double in = flux_[i + 1] > 0 ? flux_[i + 1] * (i + 1 < cells_ ? n[i + 1] / g[i + 1] : inflow_.n_over_g) : 0.0;
     const double out = flux_[i] > 0 ? flux_[i] * n[i] / g[i] : 0.0;
     dn[i] = (in - out) / dz_;
   }
@@ -327,8 +382,15 @@ int Column::rhs(double t, const double* y, double* ydot) {
       // inside a packed bed is not tracked).
       const double room = !is_active_[i] ? 1.0 : bed(i) ? 0.0 : std::max(0.0, 1.0 - g[i] / gp_[i]);
       const double d = is_active_[i] ? d_[i] : cfg_.nucleus_diameter_m;
-      const double growth = n[i] * kPi * d * d * v_tip * room;
-      const double nucleation = nuc * room;
+      double growth = n[i] * kPi * d * d * v_tip * room, nucleation = nuc * room;
+      // nor more by growth and nucleation than the room the flux leaves it in the stage
+      if (step_s_ > 0 && is_active_[i] && room > 0) {
+        const double cap = std::max(0.0, (gp_[i] - g[i]) / step_s_ - dg[i]), want = growth + nucleation * v_nuc;
+        if (want > cap) {
+          growth *= cap / want;
+          nucleation *= cap / want;
+        }
+      }
       dg[i] += growth + nucleation * v_nuc;
       dn[i] += nucleation;
       source_total += (growth + nucleation * v_nuc) * dz_;
@@ -394,6 +456,58 @@ int rhs_adapter(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
 
 }  // namespace
 
+Column::Interfaces Column::interfaces(const double* y) const {
+  // Bed: from the floor, the packed cells and those within 5% of their packing fraction (with
+  // a hindered exponent m > 1 the last few percent are approached slowly: consolidation).
+  Interfaces at;
+  while (at.top_bed < cells_ && (packed_[at.top_bed] || (is_active_[at.top_bed] && y[at.top_bed] >= 0.95 * gp_[at.top_bed])))
+    ++at.top_bed;
+  // Suspension top: the highest cell holding 1% of the largest suspended fraction.
+  double g_susp = 0;
+  for (int i = at.top_bed; i < cells_; ++i) g_susp = std::max(g_susp, y[i]);
+  at.top_suspension = at.top_bed;
+  if (g_susp > kEmpty) {
+    at.top_suspension = cells_;
+    while (at.top_suspension > at.top_bed && y[at.top_suspension - 1] < 0.01 * g_susp) --at.top_suspension;
+  }
+  return at;
+}
+
+// Packed: no suspension left above the bed (its top within two cells of the bed surface).
+bool Column::is_packed(const Interfaces& at) const { return at.top_bed > 0 && at.top_suspension - at.top_bed <= 2; }
+
+bool Column::is_settled(double t, const double* rates) const {
+  // Nothing moves: after rhs(t, y) every rate is exactly zero (grains left above a bed packed for
+  // good cannot move either), and no grain can nucleate or grow later (the cooling has stopped;
+  // before the nucleation pulse its rate underflows to zero too).
+  if (cfg_.solidification && cfg_.cooling_rate_k_s * t < cfg_.undercooling_max_k) return false;
+  for (int k = 0; k < 2 * cells_; ++k)
+    if (rates[k] != 0) return false;
+  return true;
+}
+
+Column::Interfaces Column::record_report(double t, const double* y, const std::vector<double>& outs) {
+  const Interfaces at = interfaces(y);
+  sum_.bed_t.push_back(t);
+  sum_.bed_h.push_back(at.top_bed * dz_);
+  sum_.top_h.push_back(at.top_suspension * dz_);
+  if (std::find(outs.begin(), outs.end(), t) != outs.end()) {
+    Snapshot sn;
+    sn.t = t;
+    for (int i = 0; i < cells_; ++i) {
+      sn.g.push_back(y[i]);
+      sn.n.push_back(y[cells_ + i]);
+      const bool act = is_active_[i];  // in the bed for good: its values when it packed
+      sn.d.push_back(act ? d_[i] : 0.0);
+      sn.g_pack.push_back(act ? gp_[i] : 0.0);
+      sn.st.push_back(act ? st_[i] : 0.0);
+      sn.packed.push_back(packed_[i]);
+    }
+    sum_.snapshots.push_back(std::move(sn));
+  }
+  return at;
+}
+
 Summary Column::run() {
   const auto wall0 = std::chrono::steady_clock::now();
   sum_ = Summary{};
@@ -408,15 +522,14 @@ Summary Column::run() {
   s.y = N_VNew_Serial(N, s.ctx);
   std::vector<double> y0 = initial_state();
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y));
-  std::vector<double> ydot(N), g_prev(y0.begin(), y0.begin() + cells_), gp_prev(cells_, 1.0);
+  std::vector<double> ydot(N), g_prev(y0.begin(), y0.begin() + cells_);
+  std::fill(gp_peak_.begin(), gp_peak_.end(), 0.0);
   rhs(0, y0.data(), ydot.data());
   for (int i = 0; i < cells_; ++i)
     if (is_active_[i] && y0[i] >= gp_[i])
       throw std::runtime_error("g_initial = " + std::to_string(cfg_.g_initial) + " is at or above the packing fraction " +
                                std::to_string(gp_[i]) + " of its grains (St " + std::to_string(st_[i]) + ", chi " +
                                std::to_string(chi_at(0)) + "): a suspension starts below it");
-  for (int i = 0; i < cells_; ++i)
-    if (is_active_[i]) gp_prev[i] = gp_[i];
   update_range(y0.data());
   // Step for the next report interval: the CFL step of the largest grain speed (|f'| <= v for
   // m >= 1), that grain being the largest present plus what it can grow (tip speed A dT_max^2)
@@ -440,7 +553,21 @@ Summary Column::run() {
   };
   // SSP-RK3 (Shu-Osher): three forward-Euler stages in convex combination, so the bounds of the
   // forward-Euler step (0 <= g <= g_pack at the scheme's CFL limit) hold for the whole step.
-  s.mem = ERKStepCreate(rhs_adapter, 0.0, s.y, s.ctx);
+  // The floor's start-up on finer sub-columns (startup.hpp), up to the first report at most.
+  auto mass = [&](const double* y) {
+    double m = 0;
+    for (int i = 0; i < cells_; ++i) m += y[i] * dz_;
+    return m;
+  };
+  sum.mass_initial = mass(y0.data());
+  StartUp su;
+  if (startup_applies(cfg_)) {
+    // At most to half the first output time; the bed history starts where it ends.
+    su = start_up(cfg_, table_, 0.5 * (cfg_.output_times_s.empty() ? cfg_.t_end_s : cfg_.output_times_s.front()), y0);
+    std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y));
+    visits_ += su.cell_visits;
+  }
+  s.mem = ERKStepCreate(rhs_adapter, su.t, s.y, s.ctx);
   const double c[3] = {0, 1, 0.5}, A[9] = {0, 0, 0, 1, 0, 0, 0.25, 0.25, 0}, b[3] = {1.0 / 6, 1.0 / 6, 2.0 / 3};
   ARKodeButcherTable B = ARKodeButcherTable_Create(3, 3, 0, const_cast<double*>(c), const_cast<double*>(A), const_cast<double*>(b), nullptr);
   check(ERKStepSetTable(s.mem, B), "ERKStepSetTable");
@@ -448,12 +575,6 @@ Summary Column::run() {
   check(ERKStepSetUserData(s.mem, this), "ERKStepSetUserData");
   check(ERKStepSetErrHandlerFn(s.mem, quiet_errors, nullptr), "ERKStepSetErrHandlerFn");
   check(ERKStepSetMaxNumSteps(s.mem, 100000000), "ERKStepSetMaxNumSteps");
-  auto mass = [&](const double* y) {
-    double m = 0;
-    for (int i = 0; i < cells_; ++i) m += y[i] * dz_;
-    return m;
-  };
-  sum.mass_initial = mass(N_VGetArrayPointer(s.y));
   const std::vector<double>& outs = cfg_.output_times_s;  // in (0, t_end], checked by the parser
   // Bed tracking on a fixed grid of 200 report times plus the outputs.
   std::vector<double> times;
@@ -461,15 +582,49 @@ Summary Column::run() {
   times.insert(times.end(), outs.begin(), outs.end());
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
-  double t = 0;
+  double t = su.t;
+  bool settled = false;  // nothing moves any more: the remaining reports repeat the state
+  int gap = cells_;      // cells between the bed and the suspension top at the last report
   for (double tout : times) {
-    check(ERKStepSetFixedStep(s.mem, step_for(N_VGetArrayPointer(s.y), t, tout - t)), "ERKStepSetFixedStep");
-    check(ERKStepSetStopTime(s.mem, tout), "ERKStepSetStopTime");
+    if (tout <= t) continue;  // within the start-up
+    if (settled) {
+      record_report(tout, N_VGetArrayPointer(s.y), outs);
+      continue;
+    }
+    const double h = step_for(N_VGetArrayPointer(s.y), t, tout - t);
+    check(ERKStepSetFixedStep(s.mem, h), "ERKStepSetFixedStep");
+    set_step(h);
     const double t_before = t;
-    const int flag = ERKStepEvolve(s.mem, tout, s.y, &t, ARK_NORMAL);
-    if (flag < 0)
+    auto fail = [&](int flag) {
       throw std::runtime_error("time integration failed between t = " + std::to_string(t_before) + " and " + std::to_string(tout) +
                                " s (SUNDIALS flag " + std::to_string(flag) + ")" + (rhs_error.empty() ? "" : ": " + rhs_error));
+    };
+    // Close to packed, one step at a time, so that the time to pack is that of its step; else
+    // in chunks of kChunk steps (the interfaces cross at most a CFL number of cells a step, so
+    // not into that zone unseen), after each of which the bed packed for good and the active
+    // range are updated and a column that has settled stops stepping (is_settled): the same
+    // cadence whatever the report grid, so that t_end changes neither the answer nor the work.
+    while (t < tout * (1 - 1e-15)) {
+      const bool near = sum.time_to_pack_s < 0 && gap <= 12;
+      const double t_stop = near ? tout : std::min(tout, t + kChunk * h);
+      check(ERKStepSetStopTime(s.mem, t_stop), "ERKStepSetStopTime");
+      if (const int flag = ERKStepEvolve(s.mem, t_stop, s.y, &t, near ? ARK_ONE_STEP : ARK_NORMAL); flag < 0) fail(flag);
+      double* y = N_VGetArrayPointer(s.y);
+      rhs(t, y, ydot.data());
+      if (near) {
+        const Interfaces at = interfaces(y);
+        gap = at.top_suspension - at.top_bed;
+        if (is_packed(at)) sum.time_to_pack_s = t;
+        continue;
+      }
+      if (t_stop >= tout) break;
+      update_range(y);
+      rhs(t, y, ydot.data());  // the rates after the range moved
+      if (is_settled(t, ydot.data())) break;  // the state at tout is this one
+      const Interfaces at = interfaces(y);
+      gap = at.top_suspension - at.top_bed;
+    }
+    t = tout;
     const double* y = N_VGetArrayPointer(s.y);
     // Bounds: never negative, never above the local packing fraction, except in the bed when
     // g_pack fell below what it holds; no NaN.
@@ -481,8 +636,9 @@ Summary Column::run() {
         throw std::runtime_error("non-finite state in cell " + std::to_string(i) + " at t = " + std::to_string(t) + " s");
       gmin = std::min(gmin, y[i]);
       if (is_active_[i] && !packed_[i] && i >= lo_ && i < hi_) {
-        // A cell fills up to its g_pack, which may have been higher earlier in the interval.
-        const double r = y[i] / std::max({gp_[i], gp_prev[i], g_prev[i]});
+        // A cell fills up to its g_pack, which may have been higher earlier in the interval
+        // (the highest any stage saw), or holds what it held (a bed whose g_pack fell).
+        const double r = y[i] / std::max(gp_peak_[i], g_prev[i]);
         if (r > over) {
           over = r;
           worst = i;
@@ -494,42 +650,17 @@ Summary Column::run() {
     if (gmin < -1e-12 || over > 1 + 1e-9)
       throw std::runtime_error("bounds violated at t = " + std::to_string(t) + " s: min g = " + std::to_string(gmin) +
                                ", max g/g_pack = " + std::to_string(over) + (worst >= 0 ? " in cell " + std::to_string(worst) : "") +
-                               " (cfl " + std::to_string(cfl()) + " above the scheme's stable limit?)");
+                               (cfg_.cfl > (cfg_.scheme == "muscl" ? 0.5 : 1.0)
+                                    ? " (cfl " + std::to_string(cfl()) + " is above the scheme's stable limit " + (cfg_.scheme == "muscl" ? "0.5" : "1") + ")"
+                                    : std::string(" (the scheme's bounds failed: an error of mushy1d; please report it with the case file)")));
     update_range(y);
     std::copy(y, y + cells_, g_prev.begin());
-    for (int i = 0; i < cells_; ++i)
-      if (is_active_[i]) gp_prev[i] = gp_[i];
-    // Bed: from the floor, the packed cells and those within 5% of their packing fraction (with
-    // a hindered exponent m > 1 the last few percent are approached slowly: consolidation).
-    int top_bed = 0;
-    while (top_bed < cells_ && (packed_[top_bed] || (is_active_[top_bed] && y[top_bed] >= 0.95 * gp_[top_bed]))) ++top_bed;
-    // Suspension top: the highest cell holding 1% of the largest suspended fraction.
-    double g_susp = 0;
-    for (int i = top_bed; i < cells_; ++i) g_susp = std::max(g_susp, y[i]);
-    int top_susp = top_bed;
-    if (g_susp > kEmpty) {
-      top_susp = cells_;
-      while (top_susp > top_bed && y[top_susp - 1] < 0.01 * g_susp) --top_susp;
-    }
-    sum.bed_t.push_back(t);
-    sum.bed_h.push_back(top_bed * dz_);
-    sum.top_h.push_back(top_susp * dz_);
-    // Packed: no suspension left above the bed (its top within two cells of the bed surface).
-    if (sum.time_to_pack_s < 0 && top_bed > 0 && top_susp - top_bed <= 2) sum.time_to_pack_s = t;
-    if (std::find(outs.begin(), outs.end(), tout) != outs.end()) {
-      Snapshot sn;
-      sn.t = t;
-      for (int i = 0; i < cells_; ++i) {
-        sn.g.push_back(y[i]);
-        sn.n.push_back(y[cells_ + i]);
-        const bool act = is_active_[i];  // in the bed for good: its values when it packed
-        sn.d.push_back(act ? d_[i] : 0.0);
-        sn.g_pack.push_back(act ? gp_[i] : 0.0);
-        sn.st.push_back(act ? st_[i] : 0.0);
-        sn.packed.push_back(packed_[i]);
-      }
-      sum.snapshots.push_back(std::move(sn));
-    }
+    for (int i = 0; i < cells_; ++i) gp_peak_[i] = is_active_[i] ? gp_[i] : 0.0;
+    const Interfaces at = record_report(t, y, outs);
+    gap = at.top_suspension - at.top_bed;
+    if (sum.time_to_pack_s < 0 && is_packed(at)) sum.time_to_pack_s = t;  // packed within the first interval
+    rhs(t, y, ydot.data());
+    settled = is_settled(t, ydot.data());
   }
   const double* y = N_VGetArrayPointer(s.y);
   sum.mass_final = mass(y);
@@ -539,6 +670,8 @@ Summary Column::run() {
   sum.final_bed_height_m = sum.bed_h.empty() ? 0 : sum.bed_h.back();
   for (int i = 0; i < cells_; ++i) sum.nuclei_per_m2 += y[cells_ + i] * dz_;
   ERKStepGetNumSteps(s.mem, &sum.steps);
+  sum.steps += su.steps;
+  sum.startup_levels = su.levels;
   ERKStepGetNumRhsEvals(s.mem, &sum.rhs_evals);
   sum.lookups = lookups_;
   sum.rhs_calls = rhs_calls_;

@@ -20,9 +20,10 @@ struct Config {
   double t_end_s = 0;
   std::vector<double> output_times_s;
   std::string scheme = "muscl";     // muscl: second-order TVD (van Leer); godunov: first order
-  std::string limiter = "vanleer";  // muscl's slope limiter: vanleer | minmod
+  std::string limiter = "mc";       // muscl's slope limiter: mc (monotonised central) | vanleer | minmod
   double cfl = 0;                   // 0: the scheme's default (muscl 0.45, godunov 0.9)
   bool active_range = true;         // work only between the packed bed and the suspension top
+  bool floor_startup = true;        // a suspension at rest on the floor: its start resolved finer (startup.hpp)
   // A cell within this fraction of its g_pack is packed for good (with m > 1 a bed approaches
   // g_pack only as t -> infinity; the flux it then still takes is ~ tolerance^m of the maximum).
   double packed_tolerance = 1e-6;
@@ -65,6 +66,7 @@ struct Summary {
   long rhs_calls = 0;    // all right-hand-side evaluations, the integrator's and the bound checks'
   long cell_visits = 0;  // cells the right-hand sides worked on (the active range's measure)
   double nuclei_per_m2 = 0;  // grains nucleated per unit column cross-section
+  int startup_levels = 0;    // finer sub-columns of the floor's start-up (startup.hpp)
   double wall_s = 0;
   std::vector<double> bed_t, bed_h, top_h;  // bed height and suspension top vs time
   std::vector<Snapshot> snapshots;
@@ -90,14 +92,33 @@ class Column {
   std::vector<double> initial_state() const;
   double packing_of(double st, double chi) const;
   double cfl() const;  // the Courant number in use
+  // The fixed step the integrator takes (s; 0: unknown, as in a test's single call): the
+  // right-hand side then keeps every forward-Euler stage within each cell's packing fraction.
+  void set_step(double step_s) { step_s_ = step_s; }
+  // Opens the top face to a uniform suspension (g, n) above it, which sends its flux down
+  // (the floor's start-up sub-columns, startup.hpp). Closed by default.
+  void open_top(double g, double n);
 
  private:
   void update_range(const double* y);  // the active range and the bed, at report times
+  struct Interfaces {
+    int top_bed = 0, top_suspension = 0;  // cells
+  };
+  // After rhs(t, y): the bed surface and the suspension top (docs/demo_solver.md).
+  Interfaces interfaces(const double* y) const;
+  bool is_packed(const Interfaces& at) const;
+  bool is_settled(double t, const double* rates) const;  // rates: of rhs(t, y)
+  // Appends the bed history's entry at t, and the snapshot when t is an output time.
+  Interfaces record_report(double t, const double* y, const std::vector<double>& outs);
   Config cfg_;
   const gp_table* table_;
   int cells_;
   double dz_;
-  std::vector<double> log_d_, v_curve_, st_curve_;
+  std::vector<double> log_d_, log_v_, log_st_;  // the settling curve, log-log
+  double step_s_ = 0;
+  std::vector<double> gp_peak_;                  // each cell's highest g_pack since the last report
+  int m_twice_ = -1;                             // 2 m when an integer up to 16, else -1
+  double hindered_power(double r) const;         // r^m
   // scratch (one column per solver; not shared across threads)
   std::vector<double> d_, v_, gp_, st_, demand_, supply_, flux_, g_bot_, g_top_;
   std::vector<double> chi_in_, st_in_, g_out_;  // gathered lookup batch over the active cells
@@ -106,6 +127,10 @@ class Column {
   // Packed cells are bed for good (docs/demo_solver.md): set at report times, never cleared.
   std::vector<char> packed_;
   int lo_ = 0, hi_ = 0;  // the right-hand side works on cells [lo_, hi_)
+  struct Inflow {
+    bool open = false;
+    double g = 0, n_over_g = 0, v = 0, gp = 0;
+  } inflow_;
   long lookups_ = 0, rhs_calls_ = 0, visits_ = 0;
   Summary sum_;
 

@@ -39,7 +39,7 @@ for t in $targets; do
                 -o "$out/fuzz_dem_case" ;;
     # (the demo reads cases through its own code; the library it links is the built one)
     # shellcheck disable=SC2086
-    demo_case) $cxx $inc fuzz/fuzz_demo_case.cpp demo_solver/mushy1d.cpp demo_solver/kynch.cpp -L"$libdir" -lgrainpack \
+    demo_case) $cxx $inc fuzz/fuzz_demo_case.cpp demo_solver/mushy1d.cpp demo_solver/kynch.cpp demo_solver/startup.cpp -L"$libdir" -lgrainpack \
                  -Wl,-rpath,"$libdir" -lsundials_arkode -lsundials_nvecserial -o "$out/fuzz_demo_case" ;;
     *) echo "fuzz: unknown target $t" >&2; exit 2 ;;
   esac

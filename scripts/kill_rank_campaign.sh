@@ -10,8 +10,8 @@ work=${2:-/tmp/kill_rank_campaign}
 sweep=$src/build/precompute/gp_sweep
 rm -rf "$work" && mkdir -p "$work/clean" "$work/killed"
 for d in clean killed; do
-  printf 'shape = sphere\nn_grains = 60\nd_env_m = 0.007\ndensity_kg_m3 = 1400\ndomain_m = 0.035 0.035 0.1\nmax_time_s = 1.5\nvtk = false\ncheckpoint_wall_s = 0.2\ntrace_every_s = 0.05\nomega_d = 0.5 4.5 0.5 4.5 0.5 2\n' > "$work/$d/base.case"
-  printf 'base = base.case\nout_dir = out\ntable = t.v2.csv\nfamily = globular\nreplicas = 2\nvary = name=ball shape=sphere\nvary = name=glob shape=globular xi=0.6\nst_node = name=air5 fluid=groups stokes_number=1e5 density_ratio=8e-4 drag_time_s=0\nst_node = name=air4 fluid=groups stokes_number=1e4 density_ratio=8e-4 drag_time_s=0\n' > "$work/$d/s.sweep"
+  printf 'shape = sphere\nn_grains = 60\nd_env_m = 0.007\ndensity_kg_m3 = 1400\ndomain_m = 0.035 0.035 0.1\nmax_time_s = 2\nvtk = false\ncheckpoint_wall_s = 0.2\ntrace_every_s = 0.05\nomega_d = 0.5 4.5 0.5 4.5 0.5 2\n' > "$work/$d/base.case"
+  printf 'base = base.case\nout_dir = out\ntable = t.v2.csv\nfamily = globular\nreplicas = 8\nvary = name=ball shape=sphere\nvary = name=glob shape=globular xi=0.6\nst_node = name=air5 fluid=groups stokes_number=1e5 density_ratio=8e-4 drag_time_s=0\nst_node = name=air4 fluid=groups stokes_number=1e4 density_ratio=8e-4 drag_time_s=0\n' > "$work/$d/s.sweep"
 done
 mpi="mpirun --allow-run-as-root --oversubscribe -np 2 -x OMP_NUM_THREADS=1"
 start=$(date +%s)
@@ -23,8 +23,8 @@ while [ "$done_kills" -lt "$kills" ]; do
   tries=$((tries + 1))
   [ "$tries" -gt $((kills * 5)) ] && { echo "only $done_kills kills in $tries tries"; exit 1; }
   (cd "$work/killed" && $mpi "$sweep" run s.sweep >> run.log 2>&1) &
-  # a random moment within the uninterrupted run's length
-  sleep "$(awk -v s="$clean_s" -v r="$(od -An -N2 -tu2 /dev/urandom)" 'BEGIN { printf "%.2f", 0.3 + (s * 0.8) * r / 65535 }')"
+  # a random moment in the first 3 s of each try, so that the sweep outlives the kills
+  sleep "$(awk -v s="$clean_s" -v r="$(od -An -N2 -tu2 /dev/urandom)" 'BEGIN { printf "%.2f", 0.5 + 2.5 * r / 65535 }')"
   pids=$(pgrep -f "gp_sweep run s.sweep" -P "$(pgrep -n -f "mpirun.*gp_sweep" || echo 1)" || true)
   victim=$(echo "$pids" | awk 'NF' | shuf -n 1 || true)
   if [ -n "$victim" ] && kill -9 "$victim" 2> /dev/null; then

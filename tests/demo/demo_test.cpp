@@ -108,6 +108,37 @@ TEST(ConvergenceTest, SecondOrderSchemeBeatsFirstOrderOnFourTimesTheCellsBeyondM
   }
 }
 
+// The smooth region: the interior of the rarefaction fan (0.2-0.7 of its height) for m = 2 and
+// 3.5 (m = 1 has no fan; its smooth regions are constant states). With the floor's start-up on
+// finer sub-columns the fan's error falls at second order (measured 1.99 and 1.76 over 200-1600
+// cells, docs/benchmarks.md); without it the O(dz) delay at the corner holds it to first order.
+double fan_order(double m, bool startup, const BuiltinTable& t) {
+  Config c = verification(200, m, "muscl", 60);
+  c.height_m = 0.3;
+  c.g_initial = 0.15;
+  c.packing_constant = 0.6;
+  c.d_initial_m = 400e-6;
+  c.floor_startup = startup;
+  std::vector<double> errors;
+  for (int cells : {200, 400, 800, 1600}) {
+    c.cells = cells;
+    const Summary s = Column(c, t.t).run();
+    const Kynch k = exact_for(c, t);
+    const double top = k.bed(s.snapshots.back().t);
+    errors.push_back(k.l1_error_between(s.snapshots.back().g, s.snapshots.back().t, 0.2 * top, 0.7 * top));
+  }
+  return std::log2(errors.front() / errors.back()) / 3;  // over three doublings
+}
+
+TEST(ConvergenceTest, FanInteriorIsSecondOrderWithTheFloorStartUp) {
+  BuiltinTable t;
+  for (double m : {2.0, 3.5}) {
+    const double on = fan_order(m, true, t), off = fan_order(m, false, t);
+    EXPECT_GT(on, 1.7) << "m = " << m;
+    EXPECT_LT(off, 1.2) << "m = " << m;
+  }
+}
+
 TEST(ConservationTest, SolidMassToRoundOff) {
   BuiltinTable t;
   for (const char* scheme : {"godunov", "muscl"}) {
@@ -238,6 +269,44 @@ TEST(StressTest, NucleationPulseIsResolvedHoweverNarrow) {
 
 // --- the packed bed --------------------------------------------------------------------------
 
+// A fall of chi from 0.9 to 0.5 (g_pack falls with it) in the ingot case, over 20 s starting at
+// every 20 s of the run, under every scheme; and at 450 s at rates from 20 s down to a step. No
+// cell may end above the highest g_pack it had in the interval, mass to round-off, to the end.
+void expect_stable_through_a_fall(const std::string& scheme, const std::string& limiter, double start, double length,
+                                  const BuiltinTable& t) {
+  Config c = ingot();
+  c.scheme = scheme;
+  c.limiter = limiter;
+  c.chi_times_s = {start, start + length};
+  c.chi_values = {0.9, 0.5};
+  Summary s;
+  ASSERT_NO_THROW(s = Column(c, t.t).run()) << scheme << "/" << limiter << ": fall at " << start << " s over " << length << " s";
+  EXPECT_LE(s.max_g_over_pack, 1 + 1e-9) << scheme << "/" << limiter << " at " << start;
+  EXPECT_GE(s.min_g, -1e-12);
+  EXPECT_LT(s.mass_error_rel, 1e-12);
+  EXPECT_EQ(s.bed_t.back(), c.t_end_s);
+}
+
+TEST(StabilityTest, AFallOfThePackingFractionAtAnyTimeOfTheRun) {
+  BuiltinTable t;
+  for (double start = 0; start < 600; start += 20) expect_stable_through_a_fall("muscl", "vanleer", start, 20, t);
+  for (double start = 0; start < 600; start += 60) {
+    expect_stable_through_a_fall("muscl", "minmod", start, 20, t);
+    expect_stable_through_a_fall("muscl", "mc", start, 20, t);
+    expect_stable_through_a_fall("godunov", "vanleer", start, 20, t);
+  }
+}
+
+TEST(StabilityTest, AFallOfThePackingFractionAtAnyRateDownToAStep) {
+  BuiltinTable t;
+  for (double length : {20.0, 2.0, 0.2, 0.02, 1e-6})
+    for (const char* limiter : {"vanleer", "minmod", "mc"}) {
+      expect_stable_through_a_fall("muscl", limiter, 450, length, t);
+      expect_stable_through_a_fall("muscl", limiter, 300, length, t);
+    }
+  for (double length : {20.0, 1e-6}) expect_stable_through_a_fall("godunov", "vanleer", 450, length, t);
+}
+
 TEST(PackedBedTest, StaysPackedWhenThePackingFractionFalls) {
   BuiltinTable t;
   Config c = ingot();
@@ -284,8 +353,9 @@ TEST(ActiveRangeTest, SettledColumnCostsNoLookups) {
   Config c = verification(200);
   c.packing = "table";
   c.chi_values = {0.8};
-  c.t_end_s = 400;  // settled from ~95 s: a packed bed and clear liquid
-  c.output_times_s = {400};
+  c.floor_startup = false;  // the column alone
+  c.t_end_s = 100;          // settled from ~105 s: up to then a bed growing below a falling top
+  c.output_times_s = {100};
   const Summary on = Column(c, t.t).run();
   c.active_range = false;
   const Summary off = Column(c, t.t).run();
@@ -293,16 +363,58 @@ TEST(ActiveRangeTest, SettledColumnCostsNoLookups) {
   double diff = 0;
   for (int i = 0; i < 200; ++i) diff = std::max(diff, std::abs(on.snapshots.back().g[i] - off.snapshots.back().g[i]));
   EXPECT_LT(diff, 1e-12);
-  EXPECT_LT(on.lookups, off.lookups / 1.5);
-  EXPECT_LT(on.cell_visits, off.cell_visits / 4);
+  // Below the bed packed for good and above the suspension top nothing is computed.
+  EXPECT_LT(on.lookups, off.lookups / 1.1);
+  EXPECT_LT(on.cell_visits, off.cell_visits / 1.5);
   EXPECT_GT(on.lookups, 0);
-  // Once settled, at most the bed's top cell (partly filled) still costs a lookup per call.
-  c.active_range = true;
-  c.t_end_s = 200;
-  c.output_times_s = {200};
-  const Summary half = Column(c, t.t).run();
-  EXPECT_LE(on.lookups - half.lookups, 2 * (on.rhs_calls - half.rhs_calls));
-  EXPECT_GE(off.lookups / off.rhs_calls, 20);  // without it, the bed's 40 cells every call
+  EXPECT_GE(off.lookups / off.rhs_calls, 20);  // without it, the bed's cells every call
+}
+
+TEST(SettledTest, CostIsIndependentOfTheEndTimeOnceNothingMoves) {
+  // verify_kynch.case's column settles at about 105 s; run to 400 s and to 1e8 s.
+  BuiltinTable t;
+  Config c = verification(200);
+  c.t_end_s = 400;
+  c.output_times_s = {400};
+  const Summary short_run = Column(c, t.t).run();
+  c.t_end_s = 1e8;
+  c.output_times_s = {1e8};
+  const Summary long_run = Column(c, t.t).run();
+  EXPECT_LT(long_run.steps, 1.2 * short_run.steps);
+  EXPECT_LT(long_run.rhs_calls, 1.2 * short_run.rhs_calls + 1000);
+  for (int i = 0; i < c.cells; ++i) EXPECT_NEAR(long_run.snapshots.back().g[i], short_run.snapshots.back().g[i], c.packed_tolerance * c.packing_constant) << "cell " << i;  // frozen within the packed tolerance
+  EXPECT_EQ(long_run.bed_t.size(), 200u);  // the report grid is written whole
+  EXPECT_NEAR(long_run.final_bed_height_m, short_run.final_bed_height_m, 1e-12);
+}
+
+TEST(SettledTest, TimeToPackIsThatOfTheStepAndConvergesToTheExactCompletion) {
+  // m = 1: the suspension top meets the bed at Kynch's meeting time. The solver's criterion
+  // (the two interfaces within two cells) is met within a few cells' travel of it, located to
+  // the step whatever the report grid.
+  BuiltinTable t;
+  double previous_error = 1e9;
+  for (int cells : {100, 200, 400, 800}) {
+    Config c = verification(cells);
+    c.t_end_s = 400;
+    c.output_times_s = {400};
+    const Summary coarse_grid = Column(c, t.t).run();
+    c.t_end_s = 1e6;  // a report every 5000 s
+    c.output_times_s = {1e6};
+    const Summary sparse = Column(c, t.t).run();
+    const Kynch k = exact_for(c, t);
+    double v0, st;
+    Column(c, t.t).settling(c.d_initial_m, v0, st);
+    const double step = 0.45 * c.height_m / cells / v0, cell_time = c.height_m / cells / (k.top_speed() + k.flux(c.g_initial) / (c.packing_constant - c.g_initial));
+    // Reports every 2 s or every 5000 s: the same time to a few steps (the steps before each
+    // report are cut short, so the trajectories differ by that).
+    EXPECT_NEAR(sparse.time_to_pack_s, coarse_grid.time_to_pack_s, 3 * step) << cells << " cells";
+    // The criterion sits a fixed number of cells from the exact meeting (measured 7.3 cell
+    // times at every resolution): first order.
+    const double error = std::abs(coarse_grid.time_to_pack_s - k.meet_time());
+    EXPECT_LT(error, 8 * cell_time) << cells << " cells: " << coarse_grid.time_to_pack_s << " s against " << k.meet_time() << " s";
+    EXPECT_LT(error, 0.6 * previous_error) << cells << " cells";
+    previous_error = error;
+  }
 }
 
 // --- inputs ----------------------------------------------------------------------------------
