@@ -13,7 +13,7 @@ for m in 1 2 3.5; do
   for scheme in godunov muscl; do
     sed "s/^hindered_exponent.*/hindered_exponent = $m/; s/^t_end_s.*/t_end_s = $t_end/; s/^output_times_s.*/output_times_s = $t_end/" "$base" > "$tmp/c.case"
     echo "scheme = $scheme" >> "$tmp/c.case"
-    for r in 1 2 3; do "$B/demo_solver/mushy1d" verify "$tmp/c.case" --cells 50,100,200,400,800,1600 | awk 'NR > 2' > "$tmp/r$r"; done
+    for r in 1 2 3; do "$B/demo_solver/mushy1d" verify "$tmp/c.case" --cells 50,100,200,400,800,1600 --out "$tmp/v" --replace | awk 'NR > 2 && $1 ~ /^[0-9]+$/' > "$tmp/r$r"; done
     paste "$tmp/r1" "$tmp/r2" "$tmp/r3" | awk -v m=$m -v s=$scheme '{w = $4; if ($11 < w) w = $11; if ($18 < w) w = $18;
       printf "%s\t%s\t%d\t%.4e\t%.4f\t%d\n", m, s, $1, $2, w, $5}'
   done

@@ -11,7 +11,7 @@ set grid
 set key top right
 set xlabel 'wall time (s), best of 3'
 set ylabel 'L1 error against the exact solution'
-set title 'mushy1d batch settling: first-order Godunov vs MUSCL (van Leer), SSP-RK3, 50-1600 cells'
+set title 'mushy1d batch settling: first-order Godunov vs MUSCL (MC limiter), SSP-RK3, 50-1600 cells'
 plot for [m in "1 2 3.5"] '$tsv' using (stringcolumn(1) eq m && stringcolumn(2) eq "godunov" ? \$5 : 1/0):(\$4) \
        with linespoints lw 2 dt 2 pt 5 title sprintf('m = %s, godunov', m), \
      for [m in "1 2 3.5"] '$tsv' using (stringcolumn(1) eq m && stringcolumn(2) eq "muscl" ? \$5 : 1/0):(\$4) \

@@ -65,7 +65,14 @@ Config parse_config(const std::string& text, const std::string& name) {
       if (!(c.hindered_exponent >= 1)) fail("must be >= 1 (below 1 the flux slope is unbounded at the packing fraction, so no time step is stable)");
     } else if (key == "packing") {
       if (val == "table") c.packing = "table";
-      else { c.packing = "constant"; c.packing_constant = num(val); if (!(c.packing_constant > 0 && c.packing_constant < 1)) fail("constant packing fraction must be in (0, 1)"); }
+      else {
+        c.packing = "constant";
+        double v = 0;
+        const auto [end, ec] = std::from_chars(val.data(), val.data() + val.size(), v);
+        if (ec != std::errc() || end != val.data() + val.size() || !(v > 0 && v < 1))
+          fail("must be 'table' (libgrainpack's g(chi, St)) or a constant packing fraction in (0, 1)");
+        c.packing_constant = v;
+      }
     } else if (key == "table_file") c.table_file = val;
     else if (key == "table_family") {
       gp_family f = GP_FAMILY_ANY;

@@ -442,6 +442,27 @@ TEST(ConfigTest, BadValuesAreNamed) {
   EXPECT_EQ(message_of("\xEF\xBB\xBF" + base), "accepted");  // a byte-order mark is not a key
 }
 
+TEST(ConfigTest, PackingNamesWhatItTakes) {
+  const std::string base = kVerification;
+  for (const char* bad : {"tabel", "1.5", "0", "nan"}) {
+    std::string text = base;
+    text.replace(text.find("packing = 0.5"), 13, std::string("packing = ") + bad);
+    EXPECT_NE(message_of(text).find("packing = '" + std::string(bad) + "': must be 'table' (libgrainpack's g(chi, St)) or a constant packing fraction in (0, 1)"),
+              std::string::npos) << message_of(text);
+  }
+}
+
+TEST(SettlingTest, BelowOneMicrometreStokesLawNotTheOneMicrometreSpeed) {
+  BuiltinTable t;
+  const Column col(verification(100), t.t);
+  double v1 = 0, v_small = 0, st = 0;
+  col.settling(1e-6, v1, st);
+  col.settling(1e-8, v_small, st);
+  EXPECT_NEAR(v_small / v1, 1e-4, 1e-6);  // v ~ d^2 in Stokes flow
+  EXPECT_THROW(col.settling(0, v1, st), std::runtime_error);
+  EXPECT_THROW(col.settling(std::nan(""), v1, st), std::runtime_error);
+}
+
 TEST(ConfigTest, RequiredKeysAreRequired) {
   EXPECT_NE(message_of("").find("missing required key(s): height_m, cells"), std::string::npos) << message_of("");
   std::string no_chi = kIngot;
