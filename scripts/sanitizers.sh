@@ -4,7 +4,10 @@
 # threads), without the CPU dispatch (the target_clones resolver runs before TSan's runtime is
 # up); AddressSanitizer with UndefinedBehaviorSanitizer on the unit, physics, demo and DEM tests
 # (the DEM's, with OpenMP on two threads, ~2-6 min).
-#   scripts/sanitizers.sh [tsan|asan|all]
+#   scripts/sanitizers.sh [tsan|asan|all|suite]
+# suite (a campaign, not in CI: ~40 min on 2 cores): AddressSanitizer + UBSan over the whole ctest
+# suite in build-asan-suite/, the command-line programs and regression scripts included, but the
+# tests that preload a fault shim or install the tree (reliability.*, consumer.*).
 # GP_SANITIZER_PLANT=race|heap_overflow|use_after_free|signed_overflow|leak builds and runs only
 # tests/reliability/planted_fault_test.cpp with that fault, through the same stages, in
 # build-{tsan,asan}-plant/: tests/reliability/sanitizers_fail.sh checks that each fails the script.
@@ -44,5 +47,11 @@ if [ "$which" = asan ] || [ "$which" = all ]; then
   configure "build-asan$suffix" "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1" OMP_NUM_THREADS=2
   run_tests "build-asan$suffix" unit_tests physics_tests demo_tests dem_tests
+fi
+if [ "$which" = suite ]; then
+  configure build-asan-suite "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  cmake --build build-asan-suite -j2
+  ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1" ctest --test-dir build-asan-suite -j2 --output-on-failure \
+    -E '^(reliability|consumer)\.' --timeout 1800
 fi
 echo "sanitizers: $which passed"
