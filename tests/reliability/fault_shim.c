@@ -102,28 +102,19 @@ int rename(const char* from, const char* to) {
 
 static int opens_for_writing(int flags) { return (flags & (O_WRONLY | O_RDWR | O_CREAT | O_TRUNC | O_APPEND)) != 0; }
 
-int open(const char* path, int flags, ...) {
-  NEXT(open, open_fn);
-  mode_t mode = 0;
-  if (flags & (O_CREAT | O_TMPFILE)) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = va_arg(ap, mode_t);
-    va_end(ap);
+/* open and open64 alike: the mode is there only when the flags create a file. */
+#define OPEN_SHIM(name)                                                                           \
+  int name(const char* path, int flags, ...) {                                                    \
+    NEXT(name, open_fn);                                                                          \
+    mode_t mode = 0;                                                                              \
+    if (flags & (O_CREAT | O_TMPFILE)) {                                                          \
+      va_list ap;                                                                                 \
+      va_start(ap, flags);                                                                        \
+      mode = va_arg(ap, mode_t);                                                                  \
+      va_end(ap);                                                                                 \
+    }                                                                                             \
+    if (kind_is("open") && opens_for_writing(flags) && under_dir(path) && fault_now()) return -1; \
+    return next_##name(path, flags, mode);                                                        \
   }
-  if (kind_is("open") && opens_for_writing(flags) && under_dir(path) && fault_now()) return -1;
-  return next_open(path, flags, mode);
-}
-
-int open64(const char* path, int flags, ...) {
-  NEXT(open64, open_fn);
-  mode_t mode = 0;
-  if (flags & (O_CREAT | O_TMPFILE)) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = va_arg(ap, mode_t);
-    va_end(ap);
-  }
-  if (kind_is("open") && opens_for_writing(flags) && under_dir(path) && fault_now()) return -1;
-  return next_open64(path, flags, mode);
-}
+OPEN_SHIM(open)
+OPEN_SHIM(open64)

@@ -88,6 +88,15 @@ def trace_whole(path):
     return text.endswith("\n") and all(l.startswith("#") or len(l.split()) == 8 for l in text.splitlines())
 
 
+def dem_file_whole(path):
+    """A DEM result (JSON) or g(t) trace that a reader would take for whole is whole."""
+    if path.endswith(".json"):
+        return json_whole(path)
+    if path.endswith(".tsv"):
+        return trace_whole(path)
+    return True
+
+
 def json_whole(path):
     try:
         json.load(open(path))
@@ -122,11 +131,7 @@ class DemRun(Writer):
         return out
 
     def is_whole(self, path):
-        if path.endswith(".json"):
-            return json_whole(path)
-        if path.endswith(".tsv"):
-            return trace_whole(path)
-        return True
+        return dem_file_whole(path)
 
     def same(self, d, ref):
         for f in ("k.trace.tsv",):
@@ -164,13 +169,9 @@ class SweepRun(Writer):
         return out
 
     def is_whole(self, path):
-        if path.endswith(".json"):
-            return json_whole(path)
-        if path.endswith(".tsv"):
-            return trace_whole(path)
         if path.endswith(".csv"):
             return run([CLI, "table", "validate", path], os.path.dirname(path))[0] == 0
-        return True
+        return dem_file_whole(path)
 
     def compared(self, name):
         # the results' wall times and the table's date differ from run to run
