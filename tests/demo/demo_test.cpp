@@ -110,8 +110,9 @@ TEST(ConvergenceTest, SecondOrderSchemeBeatsFirstOrderOnFourTimesTheCellsBeyondM
 
 // The smooth region: the interior of the rarefaction fan (0.2-0.7 of its height) for m = 2 and
 // 3.5 (m = 1 has no fan; its smooth regions are constant states). With the floor's start-up on
-// finer sub-columns the fan's error falls at second order (measured 1.99 and 1.76 over 200-1600
-// cells, docs/benchmarks.md); without it the O(dz) delay at the corner holds it to first order.
+// finer sub-columns the fan's error falls at second order (MC limiter, measured 2.29 and 2.02 over
+// 200-1600 cells, docs/benchmarks.md); without it the O(dz) delay at the corner holds it to
+// first order.
 double fan_order(double m, bool startup, const BuiltinTable& t) {
   Config c = verification(200, m, "muscl", 60);
   c.height_m = 0.3;
@@ -134,7 +135,7 @@ TEST(ConvergenceTest, FanInteriorIsSecondOrderWithTheFloorStartUp) {
   BuiltinTable t;
   for (double m : {2.0, 3.5}) {
     const double on = fan_order(m, true, t), off = fan_order(m, false, t);
-    EXPECT_GT(on, 1.7) << "m = " << m;
+    EXPECT_GT(on, 1.8) << "m = " << m;
     EXPECT_LT(off, 1.2) << "m = " << m;
   }
 }
