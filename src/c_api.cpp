@@ -32,7 +32,7 @@ struct gp_table {
     bounds = {gd::bits_of(chi_lo), gd::bits_of(chi_hi), gd::bits_of(st_lo), gd::bits_of(st_hi)};
     plan = {&interp, interp.chi_view(), interp.st_view(), chi_lo, chi_hi, lst_lo, lst_hi, st_lo, st_hi,
             interp.scheme() == gd::Interpolator::Scheme::kMonotone, data.n_st() > 1,
-            static_cast<double>(data.n_chi() - 1), nullptr, nullptr};
+            static_cast<double>(data.n_chi() - 1), static_cast<double>(interp.record_size()), nullptr, nullptr};
     plan.few = gd::single_point_function(plan.monotone, plan.has_st_axis, false);
     plan.few_with_derivs = gd::single_point_function(plan.monotone, plan.has_st_axis, true);
   }

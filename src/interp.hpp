@@ -14,30 +14,25 @@
 
 namespace grainpack::detail {
 
-// One axis: fast cell location, O(1) when the nodes are uniform (the usual case), else binary
-// search. The coordinate is clamped to the axis; callers check the range before.
+// One axis: its nodes, and for the lookup kernels an O(1) cell location on any node spacing:
+// uniform axes by one multiply; others through a uniform grid of bins, each holding the cell
+// its left edge lies in, narrow enough that the point's cell is the bin's or one of the next
+// `corrections` (a fixed count per axis: one compare and select each, no data-dependent branch).
 class Axis {
  public:
   Axis() = default;
-  explicit Axis(const std::vector<double>& nodes) : x_(nodes) {
-    const std::size_t n = x_.size();
-    for (std::size_t i = 0; i + 1 < n; ++i) inv_w_.push_back(1.0 / (x_[i + 1] - x_[i]));
-    if (n >= 2) {
-      h0_ = (x_.back() - x_.front()) / static_cast<double>(n - 1);
-      inv_h_ = 1.0 / h0_;
-      uniform_ = true;
-      for (std::size_t i = 0; i < n; ++i)
-        if (std::abs(x_[i] - (x_.front() + h0_ * static_cast<double>(i))) > 1e-12 * std::abs(h0_) * n)
-          uniform_ = false;
-    }
-  }
+  explicit Axis(const std::vector<double>& nodes);
   std::size_t size() const { return x_.size(); }
   double node(std::size_t i) const { return x_[i]; }
   double width(std::size_t i) const { return x_[i + 1] - x_[i]; }
   double inv_width(std::size_t i) const { return inv_w_[i]; }
   bool uniform() const { return uniform_; }
   const double* data() const { return x_.data(); }
-  // Cell index i in [0, n-2] and local coordinate t in [0, 1] with x = x_i + t h_i.
+  const std::vector<double>& bin_cells() const { return bin_cell_; }
+  double bin_inv_width() const { return bin_inv_w_; }
+  int corrections() const { return corrections_; }
+  // Cell index i in [0, n-2] and local coordinate t in [0, 1] with x = x_i + t h_i (scalar
+  // code outside the kernels: the replica scatter).
   void locate(double x, std::size_t& i, double& t) const {
     const std::size_t last = x_.size() - 2;
     if (uniform_) {
@@ -53,8 +48,9 @@ class Axis {
   }
 
  private:
-  std::vector<double> x_, inv_w_;
-  double h0_ = 0, inv_h_ = 0;
+  std::vector<double> x_, inv_w_, bin_cell_;
+  double h0_ = 0, inv_h_ = 0, bin_inv_w_ = 0;
+  int corrections_ = 0;
   bool uniform_ = false;
 };
 
@@ -94,14 +90,18 @@ struct Eval {
   double g, dg_dchi, dg_dlst;
 };
 
-// Everything a lookup reads, as flat arrays of 8-double records: the kernels below load a
-// record per point with one contiguous read and never branch on the table's layout.
+// Everything a lookup reads, as flat arrays of records: the kernels below load a record per
+// point with contiguous reads and never branch on the table's layout.
 struct AxisView {
   const double* x;          // nodes
   const double* inv_width;  // per cell
   std::int64_t n;           // nodes
   double x0, inv_h;
   bool uniform;
+  const double* bin_cell;  // non-uniform axes: the cell at each bin's left edge (a whole number)
+  double bin_inv_w;
+  std::int64_t n_bins;
+  int corrections;
 };
 
 class Interpolator {
@@ -117,27 +117,35 @@ class Interpolator {
 
   AxisView chi_view() const { return view(chi_, chi_iw_); }
   AxisView st_view() const { return view(st_, st_iw_); }
-  // Per cell (St-major): g00, g10 - g00, g01 - g00, the twist, then the same four scaled to the
-  // partials: (g10 - g00) / h_chi, twist / h_chi, (g01 - g00) / h_lst, twist / h_lst.
-  const double* bilinear_cells() const { return cells_.data(); }
-  // Per (St row, chi cell): c0..c3 of the cubic in t, then c1, 2 c2, 3 c3 divided by h_chi.
-  const double* row_cubics() const { return rows_.data(); }
-  // Per St cell j: widths h(j-1), h(j), h(j+1), their inverses (a missing neighbour takes h(j)),
-  // then 1 where j is the first cell, 1 where it is the last.
-  const double* st_cells() const { return st_cells_.data(); }
+  // Doubles per cell record of the scheme (8 bilinear, 16 monotone).
+  std::int64_t record_size() const { return scheme_ == Scheme::kMonotone ? 16 : 8; }
+  // Per cell (St-major), bilinear: g00, g10, g01, g11, then the partials' pieces
+  // (g10 - g00) / h_chi, twist / h_chi, (g01 - g00) / h_lst, twist / h_lst.
+  // Monotone (bicubic Hermite): g00, g10, g01, g11; h_chi times dg/dchi at the four corners;
+  // h_lst times dg/dlst at the four corners; 1 / h_chi, 1 / h_lst, 0, 0.
+  const double* cells() const { return cells_.data(); }
+  // How many corners' partials the range and monotonicity limits scaled down at load.
+  std::size_t limited_corners() const { return limited_corners_; }
 
  private:
   static AxisView view(const Axis& a, const std::vector<double>& iw);
+  void build_bilinear(const TableData& t);
+  void build_bicubic(const TableData& t);
   Scheme scheme_;
   Axis chi_, st_;
   std::size_t nc_, ns_;
   std::vector<double> chi_iw_, st_iw_;
-  std::vector<double> cells_, rows_, st_cells_;
+  std::vector<double> cells_;
+  std::size_t limited_corners_ = 0;
 };
 
 // The cell of x on an axis, as a whole number in [0, n-2] held in a double (cell indices are
 // combined in double arithmetic, exact for any table that fits in memory), and the local
-// coordinate t in [0, 1]. x is clamped to the axis.
+// coordinate t in [0, 1]. x is clamped to the axis. A t within kSnap of a node is put on it
+// (the next cell's t = 0, or t = 1 at the last node): a St given as a node's value then meets
+// the node exactly although log10 rounds, and so does a chi a multiply rounds off it.
+constexpr double kSnap = 1e-12;
+
 template <class V>
 GP_LANE void locate(const AxisView& a, V x, V& cell, V& t) {
   using L = Lanes<V>;
@@ -149,15 +157,25 @@ GP_LANE void locate(const AxisView& a, V x, V& cell, V& t) {
     cell = floor_nonneg(s);
     cell = select(cell > last, L::splat(last), cell);
     t = s - cell;
-    return;
+  } else {
+    V s = (x - a.x0) * a.bin_inv_w;
+    s = select(s < 0.0, L::splat(0.0), s);
+    V b = floor_nonneg(s);
+    b = select(b > static_cast<double>(a.n_bins - 1), L::splat(static_cast<double>(a.n_bins - 1)), b);
+    cell = L::gather(a.bin_cell, L::index_of(b));
+    for (int k = 0; k < a.corrections; ++k) {
+      const V next = L::gather(a.x, L::index_of(cell + 1.0));
+      cell = select((x >= next) & (cell < last), cell + 1.0, cell);
+    }
+    const auto ic = L::index_of(cell);
+    t = (x - L::gather(a.x, ic)) * L::gather(a.inv_width, ic);
+    t = select(t < 0.0, L::splat(0.0), t);
+    t = select(t > 1.0, L::splat(1.0), t);
   }
-  for (int k = 0; k < L::kWidth; ++k) {  // binary search, lane by lane
-    const double xv = L::lane(x, k);
-    const std::int64_t ii = std::upper_bound(a.x + 1, a.x + a.n - 1, xv) - a.x - 1;
-    const double tv = (xv - a.x[ii]) * a.inv_width[ii];
-    L::set_lane(cell, k, static_cast<double>(ii));
-    L::set_lane(t, k, tv < 0 ? 0.0 : (tv > 1 ? 1.0 : tv));
-  }
+  const auto up = (t > 1.0 - kSnap) & (cell < last);
+  cell = select(up, cell + 1.0, cell);
+  t = select(up | (t < kSnap), L::splat(0.0), t);
+  t = select(t > 1.0 - kSnap, L::splat(1.0), t);
 }
 
 template <class V>
@@ -165,13 +183,16 @@ struct LaneEval {
   V g, dg_dchi, dg_dlst;
 };
 
-// Bilinear: g = a + t b + u (c + t d) on the cell's corner values.
+// Bilinear, in the form that is exact at all four corners: g = (1-u) ((1-t) g00 + t g10) +
+// u ((1-t) g01 + t g11).
 template <class V, bool kStAxis, bool kDerivs>
 GP_LANE LaneEval<V> bilinear(const double* cells, const std::int64_t* rec, V t, V u) {
   using L = Lanes<V>;
   const auto r = L::gather4(cells, rec);
+  const V one = t - t + 1.0, t1 = one - t, u1 = one - u;
   LaneEval<V> e{};
-  e.g = kStAxis ? r.x[0] + t * r.x[1] + u * (r.x[2] + t * r.x[3]) : r.x[0] + t * r.x[1];
+  const V lo = t1 * r.x[0] + t * r.x[1];
+  e.g = kStAxis ? u1 * lo + u * (t1 * r.x[2] + t * r.x[3]) : lo;
   if constexpr (kDerivs) {
     const auto p = L::gather4(cells + 4, rec);
     e.dg_dchi = kStAxis ? p.x[0] + u * p.x[1] : p.x[0];
@@ -180,82 +201,58 @@ GP_LANE LaneEval<V> bilinear(const double* cells, const std::int64_t* rec, V t, 
   return e;
 }
 
-// Row value and d/dchi of the cubic along chi at one (row, chi cell) record.
-template <class V, bool kDerivs>
-GP_LANE void row_cubic(const double* rows, const std::int64_t* rec, V t, V& v, V& dv) {
-  using L = Lanes<V>;
-  const auto c = L::gather4(rows, rec);
-  const V t2 = t * t;  // Estrin's scheme: shorter dependency chains than Horner's
-  v = (c.x[0] + c.x[1] * t) + t2 * (c.x[2] + c.x[3] * t);
-  if constexpr (kDerivs) {
-    const auto e = L::gather4(rows + 4, rec);
-    dv = (e.x[0] + e.x[1] * t) + t2 * e.x[2];
-  } else {
-    dv = v - v;
-  }
+// The cubic Hermite basis on [0, 1]: values (H0, H1) and unit slopes (G0, G1) at the ends, each
+// exactly 0 or 1 at t = 0 and t = 1 (small-integer coefficients), so nodes come out exactly.
+template <class V>
+struct Hermite {
+  V h0, h1, g0, g1;
+};
+template <class V>
+GP_LANE Hermite<V> hermite(V t) {
+  const V s = 1.0 - t, t2 = t * t, s2 = s * s;
+  return {s2 * (1.0 + 2.0 * t), t2 * (3.0 - 2.0 * t), t * s2, t2 * (t - 1.0)};
+}
+template <class V>
+GP_LANE Hermite<V> hermite_slope(V t) {  // d/dt of the basis
+  const V s = 1.0 - t;
+  return {6.0 * t * (t - 1.0), 6.0 * t * s, s * (1.0 - 3.0 * t), t * (3.0 * t - 2.0)};
 }
 
-// Monotone C1: the chi cubic on each St row, then a monotone cubic in log10 St through the row
-// values whose node slopes come from the neighbouring rows (four rows at most). Each row value
-// lies between its cell's two nodes and the St cubic between its two row values, so g never
-// leaves the range of the four corners of its cell.
-// Record offsets of one point for the monotone scheme (see the Interpolator's arrays).
-struct MonotoneRecords {
-  const std::int64_t *row_j, *row_below, *row_above2, *st_cell;  // rows j, j-1, j+2 (clamped); St cell j
-  std::int64_t row_stride;                                       // from row j to row j+1
-};
-
+// Monotone, C1: the bicubic Hermite surface on the cell's corner values and corner partials
+// (chosen once at load: PCHIP slopes along each axis, limited so that the surface stays within
+// the corner range of every cell and keeps monotone data monotone; cross partials zero). The
+// partials are shared by the cells around a node, so g and both partials are continuous
+// everywhere.
 template <class V, bool kStAxis, bool kDerivs>
-GP_LANE LaneEval<V> monotone(const Interpolator& ip, const MonotoneRecords& r, V t, V u) {
+GP_LANE LaneEval<V> bicubic(const double* cells, const std::int64_t* rec, V t, V u) {
   using L = Lanes<V>;
-  const double* rows = ip.row_cubics();
-  V v0, dv0;
-  row_cubic<V, kDerivs>(rows, r.row_j, t, v0, dv0);
-  if constexpr (!kStAxis) return {v0, dv0, v0 - v0};
-  const auto w = L::gather4(ip.st_cells(), r.st_cell);
-  const auto f = L::gather4(ip.st_cells() + 4, r.st_cell);
-  const V ha = w.x[0], hb = w.x[1], hc = w.x[2], iha = w.x[3], ihb = f.x[0], ihc = f.x[1];
-  const auto first = f.x[2] > 0.5, last = f.x[3] > 0.5;
-  // Neighbour rows j-1 and j+2 where they exist; at an end the missing secant is replaced by
-  // the cell's own, which the end formula below then ignores (or, with two rows, makes exact).
-  V v1, dv1, vm, dvm, vp, dvp;
-  row_cubic<V, kDerivs>(rows + r.row_stride, r.row_j, t, v1, dv1);
-  row_cubic<V, kDerivs>(rows, r.row_below, t, vm, dvm);
-  row_cubic<V, kDerivs>(rows, r.row_above2, t, vp, dvp);
-  const V db = (v1 - v0) * ihb, ddb = (dv1 - dv0) * ihb;
-  const V da = select(first, db, (v0 - vm) * iha), dda = select(first, ddb, (dv0 - dvm) * iha);
-  const V dc = select(last, db, (vp - v1) * ihc), ddc = select(last, ddb, (dvp - dv1) * ihc);
-  // Node slopes (and their partials along the secants): the end formula at a first or last
-  // cell, else the interior one. Vector lanes compute both and pick; one lane branches.
-  Slope<V> s0, s1;
-  V p0 = ddb, q0 = ddc, p1 = ddb, q1 = ddc;  // the secant partials each slope multiplies
-  if constexpr (Lanes<V>::kWidth == 1) {
-    if (first) s0 = end_slope(hb, hc, db, dc);
-    else { s0 = interior_slope(ha, hb, da, db); p0 = dda; q0 = ddb; }
-    if (last) { s1 = end_slope(hb, ha, db, da); p1 = ddb; q1 = dda; }
-    else { s1 = interior_slope(hb, hc, db, dc); p1 = ddb; q1 = ddc; }
-  } else {
-    const Slope<V> s0i = interior_slope(ha, hb, da, db), s0e = end_slope(hb, hc, db, dc);
-    const Slope<V> s1i = interior_slope(hb, hc, db, dc), s1e = end_slope(hb, ha, db, da);
-    s0 = {select(first, s0e.d, s0i.d), select(first, s0e.dd_da, s0i.dd_da), select(first, s0e.dd_db, s0i.dd_db)};
-    s1 = {select(last, s1e.d, s1i.d), select(last, s1e.dd_da, s1i.dd_da), select(last, s1e.dd_db, s1i.dd_db)};
-    p0 = select(first, ddb, dda);
-    q0 = select(first, ddc, ddb);
-    p1 = ddb;
-    q1 = select(last, dda, ddc);
-  }
-  const V m0 = s0.d, m1 = s1.d;
-  // Cubic Hermite in u on [row j, row j+1].
-  const V u2 = u * u, u3 = u2 * u;
-  const V h00 = 2 * u3 - 3 * u2 + 1, h01 = -2 * u3 + 3 * u2;
-  const V h10 = u3 - 2 * u2 + u, h11 = u3 - u2;
+  const auto p = L::gather4(cells, rec), a = L::gather4(cells + 4, rec);
+  const Hermite<V> ht = hermite(t);
   LaneEval<V> e{};
-  e.g = h00 * v0 + h01 * v1 + hb * (h10 * m0 + h11 * m1);
+  const V row0 = ht.h0 * p.x[0] + ht.h1 * p.x[1] + ht.g0 * a.x[0] + ht.g1 * a.x[1];
+  if constexpr (!kStAxis) {
+    e.g = row0;
+    if constexpr (kDerivs) {
+      const auto w = L::gather4(cells + 12, rec);
+      const Hermite<V> dt = hermite_slope(t);
+      e.dg_dchi = (dt.h0 * p.x[0] + dt.h1 * p.x[1] + dt.g0 * a.x[0] + dt.g1 * a.x[1]) * w.x[0];
+      e.dg_dlst = t - t;
+    }
+    return e;
+  }
+  const auto b = L::gather4(cells + 8, rec);
+  const Hermite<V> hu = hermite(u);
+  const V row1 = ht.h0 * p.x[2] + ht.h1 * p.x[3] + ht.g0 * a.x[2] + ht.g1 * a.x[3];
+  const V slope0 = ht.h0 * b.x[0] + ht.h1 * b.x[1], slope1 = ht.h0 * b.x[2] + ht.h1 * b.x[3];
+  e.g = (hu.h0 * row0 + hu.h1 * row1) + (hu.g0 * slope0 + hu.g1 * slope1);
   if constexpr (kDerivs) {
-    const V dm0 = s0.dd_da * p0 + s0.dd_db * q0, dm1 = s1.dd_da * p1 + s1.dd_db * q1;
-    e.dg_dchi = h00 * dv0 + h01 * dv1 + hb * (h10 * dm0 + h11 * dm1);
-    const V dh00 = 6 * u2 - 6 * u, dh10 = 3 * u2 - 4 * u + 1, dh11 = 3 * u2 - 2 * u;
-    e.dg_dlst = dh00 * (v0 - v1) * ihb + dh10 * m0 + dh11 * m1;
+    const auto w = L::gather4(cells + 12, rec);
+    const Hermite<V> dt = hermite_slope(t), du = hermite_slope(u);
+    const V drow0 = dt.h0 * p.x[0] + dt.h1 * p.x[1] + dt.g0 * a.x[0] + dt.g1 * a.x[1];
+    const V drow1 = dt.h0 * p.x[2] + dt.h1 * p.x[3] + dt.g0 * a.x[2] + dt.g1 * a.x[3];
+    const V dslope0 = dt.h0 * b.x[0] + dt.h1 * b.x[1], dslope1 = dt.h0 * b.x[2] + dt.h1 * b.x[3];
+    e.dg_dchi = ((hu.h0 * drow0 + hu.h1 * drow1) + (hu.g0 * dslope0 + hu.g1 * dslope1)) * w.x[0];
+    e.dg_dlst = ((du.h0 * row0 + du.h1 * row1) + (du.g0 * slope0 + du.g1 * slope1)) * w.x[1];
   }
   return e;
 }

@@ -19,7 +19,7 @@ constexpr std::size_t kBlock = 64;
 template <std::size_t kSize>
 struct Block {
   alignas(32) double t[kSize], u[kSize];
-  alignas(32) std::int64_t rec[kSize], below[kSize], above2[kSize], st_cell[kSize], log_entry[kSize];
+  alignas(32) std::int64_t rec[kSize], log_entry[kSize];
 };
 
 // Pass 0: where each point's log10 table entry is.
@@ -28,7 +28,7 @@ GP_LANE void find_log_entries(const double* st, B& b, std::size_t k) {
   Lanes<V>::store_i(b.log_entry + k, log10_index(Lanes<V>::load(st)));
 }
 
-template <class V, bool kMono, bool kSt, class B>
+template <class V, bool kSt, class B>
 GP_LANE void locate_points(const LookupPlan& p, const double* chi, const double* st, B& b, std::size_t k) {
   using L = Lanes<V>;
   const V c_in = L::load(chi);
@@ -47,15 +47,7 @@ GP_LANE void locate_points(const LookupPlan& p, const double* chi, const double*
   }
   L::store(b.t + k, t);
   L::store(b.u + k, u);
-  const V rec = (j * p.n_chi_cells + i) * 8.0;
-  L::store_i(b.rec + k, L::index_of(rec));
-  if constexpr (kMono && kSt) {
-    const V row8 = L::splat(p.n_chi_cells * 8.0), zero = c - c;
-    const auto first = j == 0.0, last = j == static_cast<double>(p.st_axis.n - 2);
-    L::store_i(b.below + k, L::index_of(rec - select(first, zero, row8)));
-    L::store_i(b.above2 + k, L::index_of(rec + select(last, row8, row8 + row8)));
-    L::store_i(b.st_cell + k, L::index_of(j * 8.0));
-  }
+  L::store_i(b.rec + k, L::index_of((j * p.n_chi_cells + i) * p.record_size));
 }
 
 template <class V, bool kMono, bool kSt, bool kDerivs, class B>
@@ -63,14 +55,8 @@ GP_LANE void interpolate_points(const LookupPlan& p, const double* chi, const do
                                 std::size_t k, double* g, double* dg_dchi, double* dg_dst) {
   using L = Lanes<V>;
   const V t = L::load(b.t + k), u = L::load(b.u + k);
-  LaneEval<V> e;
-  if constexpr (kMono) {
-    const MonotoneRecords r{b.rec + k, b.below + k, b.above2 + k, b.st_cell + k,
-                            static_cast<std::int64_t>(p.n_chi_cells) * 8};
-    e = monotone<V, kSt, kDerivs>(*p.ip, r, t, u);
-  } else {
-    e = bilinear<V, kSt, kDerivs>(p.ip->bilinear_cells(), b.rec + k, t, u);
-  }
+  const LaneEval<V> e = kMono ? bicubic<V, kSt, kDerivs>(p.ip->cells(), b.rec + k, t, u)
+                               : bilinear<V, kSt, kDerivs>(p.ip->cells(), b.rec + k, t, u);
   L::store(g, e.g);
   if constexpr (kDerivs) {
     const V c_in = L::load(chi), zero = t - t;
@@ -98,7 +84,7 @@ GP_LANE void run(const LookupPlan& p, std::size_t n, const double* chi, const do
     const std::size_t m = std::min(kSize, n - k0);
     if constexpr (kSt)
       for (std::size_t k = 0; k < m; k += w) find_log_entries<V>(st + k0 + k, b, k);
-    for (std::size_t k = 0; k < m; k += w) locate_points<V, kMono, kSt>(p, chi + k0 + k, st + k0 + k, b, k);
+    for (std::size_t k = 0; k < m; k += w) locate_points<V, kSt>(p, chi + k0 + k, st + k0 + k, b, k);
     for (std::size_t k = 0; k < m; k += w)
       interpolate_points<V, kMono, kSt, kDerivs>(p, chi + k0 + k, st + k0 + k, b, k, g + k0 + k,
                                                  dg_dchi ? dg_dchi + k0 + k : sink_chi + k,

@@ -21,7 +21,7 @@ struct LookupPlan {
   AxisView chi_axis, st_axis;
   double chi_lo, chi_hi, lst_lo, lst_hi, st_lo, st_hi;
   bool monotone, has_st_axis;
-  double n_chi_cells;
+  double n_chi_cells, record_size;  // cells along chi; doubles per cell record
   SinglePoint few, few_with_derivs;
 };
 

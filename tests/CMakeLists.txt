@@ -14,7 +14,9 @@ function(grainpack_test name label threads)
 endfunction()
 find_package(Threads REQUIRED)
 
-grainpack_test(unit_tests unit 1 unit/c_api_test.cpp unit/table_format_test.cpp unit/fastmath_test.cpp)
+grainpack_test(unit_tests unit 1 unit/c_api_test.cpp unit/table_format_test.cpp unit/fastmath_test.cpp unit/lookup_v2_test.cpp)
+# the files the built-in family tables were compiled from (lookup_v2_test reads their nodes)
+target_compile_definitions(unit_tests PRIVATE GRAINPACK_BUILTIN_DENDRITIC="${embed_dendritic}" GRAINPACK_BUILTIN_GLOBULAR="${embed_globular}")
 target_compile_options(unit_tests PRIVATE -Wno-psabi)  # 4-lane vectors by value: inline-only code
 grainpack_test(physics_tests physics 1 physics/geometry_test.cpp physics/hydro_test.cpp)
 target_link_libraries(physics_tests PRIVATE grainpack_approach)
