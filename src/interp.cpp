@@ -3,6 +3,7 @@
 #include "interp.hpp"
 
 #include <array>
+#include <limits>
 
 namespace grainpack::detail {
 
@@ -46,6 +47,18 @@ Axis::Axis(const std::vector<double>& nodes) : x_(nodes) {
     }
     corrections_ = std::max(corrections_, k);
   }
+  if (corrections_ > 1) return;
+  bin_rec_.resize(n_bins * 4);
+  for (std::size_t b = 0; b < n_bins; ++b) {
+    const std::size_t c = static_cast<std::size_t>(bin_cell_[b]);
+    double* r = &bin_rec_[b * 4];
+    // S = c + (y - y_c) / h_c below the next node, and its slope 1 / h_c+1 above it.
+    const double yc = x_[c] - x_.front();
+    r[1] = inv_w_[c];
+    r[0] = static_cast<double>(c) - yc * r[1];
+    r[2] = c < last ? inv_w_[c + 1] - inv_w_[c] : 0.0;
+    r[3] = c < last ? x_[c + 1] - x_.front() : range;
+  }
 }
 
 AxisView Interpolator::view(const Axis& a, const std::vector<double>& iw) {
@@ -60,6 +73,7 @@ AxisView Interpolator::view(const Axis& a, const std::vector<double>& iw) {
   v.bin_inv_w = a.bin_inv_width();
   v.n_bins = static_cast<std::int64_t>(a.bin_cells().size());
   v.corrections = a.corrections();
+  v.bin_records = a.bin_records().data();
   return v;
 }
 

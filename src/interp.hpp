@@ -29,6 +29,7 @@ class Axis {
   bool uniform() const { return uniform_; }
   const double* data() const { return x_.data(); }
   const std::vector<double>& bin_cells() const { return bin_cell_; }
+  const std::vector<double>& bin_records() const { return bin_rec_; }
   double bin_inv_width() const { return bin_inv_w_; }
   int corrections() const { return corrections_; }
   // Cell index i in [0, n-2] and local coordinate t in [0, 1] with x = x_i + t h_i (scalar
@@ -48,7 +49,7 @@ class Axis {
   }
 
  private:
-  std::vector<double> x_, inv_w_, bin_cell_;
+  std::vector<double> x_, inv_w_, bin_cell_, bin_rec_;
   double h0_ = 0, inv_h_ = 0, bin_inv_w_ = 0;
   int corrections_ = 0;
   bool uniform_ = false;
@@ -102,6 +103,10 @@ struct AxisView {
   double bin_inv_w;
   std::int64_t n_bins;
   int corrections;
+  // With one node at most in a bin (bins no wider than the narrowest cell), a record of 4
+  // doubles a bin: the cell coordinate S(x) = cell + t is a + b y + c max(0, y - k) there, with
+  // y = x - x0 (one hinge at the node the bin holds; c = 0 where it holds none).
+  const double* bin_records;
 };
 
 class Interpolator {
@@ -146,8 +151,26 @@ class Interpolator {
 // the node exactly although log10 rounds, and so does a chi a multiply rounds off it.
 constexpr double kSnap = 1e-12;
 
+// The bin record offset of x on a non-uniform axis with one node at most a bin, for locate()
+// to read in a later pass (an offset read back at once from a vector store stalls).
 template <class V>
-GP_LANE void locate(const AxisView& a, V x, V& cell, V& t) {
+GP_LANE typename Lanes<V>::I bin_offset(const AxisView& a, V x) {
+  using L = Lanes<V>;
+  V s = (x - a.x0) * a.bin_inv_w;
+  s = select(s < 0.0, L::splat(0.0), s);
+  V b = floor_nonneg(s);
+  b = select(b > static_cast<double>(a.n_bins - 1), L::splat(static_cast<double>(a.n_bins - 1)), b);
+  return L::index_of(b * 4.0);
+}
+
+template <class V>
+GP_LANE bool uses_bin_records(const AxisView& a) {
+  return !a.uniform && a.corrections <= 1;
+}
+
+// bin_off: the offsets bin_offset() gave for these lanes, when uses_bin_records(a).
+template <class V>
+GP_LANE void locate(const AxisView& a, V x, const std::int64_t* bin_off, V& cell, V& t) {
   using L = Lanes<V>;
   const double last = static_cast<double>(a.n - 2);
   if (a.uniform) {
@@ -157,6 +180,22 @@ GP_LANE void locate(const AxisView& a, V x, V& cell, V& t) {
     cell = floor_nonneg(s);
     cell = select(cell > last, L::splat(last), cell);
     t = s - cell;
+  } else if (a.corrections <= 1) {
+    // One 32-byte record a bin: the cell coordinate is a hinge there.
+    const V y = x - a.x0;
+    std::int64_t own[1];  // one lane: the offset straight from x (a scalar store forwards)
+    if constexpr (L::kWidth == 1) {
+      own[0] = bin_offset(a, x);
+      bin_off = own;
+    }
+    const auto r = L::gather4(a.bin_records, bin_off);
+    const V hinge = y - r.x[3];
+    V coord = r.x[0] + r.x[1] * y + r.x[2] * select(hinge > 0.0, hinge, L::splat(0.0));
+    coord = select(coord < 0.0, L::splat(0.0), coord);
+    coord = select(coord > last + 1, L::splat(last + 1), coord);
+    cell = floor_nonneg(coord);
+    cell = select(cell > last, L::splat(last), cell);
+    t = coord - cell;
   } else {
     V s = (x - a.x0) * a.bin_inv_w;
     s = select(s < 0.0, L::splat(0.0), s);

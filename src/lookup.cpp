@@ -9,17 +9,18 @@
 namespace grainpack::detail {
 namespace {
 
-// A block of points goes through three passes. The first finds each point's log10 table entry,
-// the second locates every point (log10, clamping, cell search) and writes the record offsets
-// to memory, the third reads them back as plain loads and interpolates. Handing offsets over
+// A block of points goes through four passes. The first finds each point's log10 table entry,
+// the second clamps every point (log10 St) and, on a non-uniform axis, writes its bin's record
+// offset to memory, the third locates every point from those records and writes the cell record
+// offsets, the fourth reads them back as plain loads and interpolates. Handing offsets over
 // through memory instead of extracting them lane by lane from vector registers is what makes
 // the table reads cheap.
 constexpr std::size_t kBlock = 64;
 
 template <std::size_t kSize>
 struct Block {
-  alignas(32) double t[kSize], u[kSize];
-  alignas(32) std::int64_t rec[kSize], log_entry[kSize];
+  alignas(32) double t[kSize], u[kSize], chi[kSize], lst[kSize];
+  alignas(32) std::int64_t rec[kSize], log_entry[kSize], bin_chi[kSize], bin_st[kSize];
 };
 
 // Pass 0: where each point's log10 table entry is.
@@ -28,14 +29,16 @@ GP_LANE void find_log_entries(const double* st, B& b, std::size_t k) {
   Lanes<V>::store_i(b.log_entry + k, log10_index(Lanes<V>::load(st)));
 }
 
+// Pass 1: the inputs clamped to the table (log10 St), and their bins on non-uniform axes.
 template <class V, bool kSt, class B>
-GP_LANE void locate_points(const LookupPlan& p, const double* chi, const double* st, B& b, std::size_t k) {
+GP_LANE void clamp_points(const LookupPlan& p, const double* chi, const double* st, B& b, std::size_t k) {
   using L = Lanes<V>;
   const V c_in = L::load(chi);
   V c = select(c_in < p.chi_lo, L::splat(p.chi_lo), c_in);
   c = select(c > p.chi_hi, L::splat(p.chi_hi), c);
-  V i, t, j = c - c, u = j;
-  locate(p.chi_axis, c, i, t);
+  L::store(b.chi + k, c);
+  if constexpr (L::kWidth > 1)  // (one lane finds its bin in locate())
+    L::store_i(b.bin_chi + k, uses_bin_records<V>(p.chi_axis) ? bin_offset(p.chi_axis, c) : L::splat_i(0));
   if constexpr (kSt) {
     const V s_in = L::load(st);
     V inv_c, log10_c;
@@ -43,8 +46,20 @@ GP_LANE void locate_points(const LookupPlan& p, const double* chi, const double*
     V lst = log10_finish(s_in, inv_c, log10_c);
     lst = select(lst < p.lst_lo, L::splat(p.lst_lo), lst);
     lst = select(lst > p.lst_hi, L::splat(p.lst_hi), lst);
-    locate(p.st_axis, lst, j, u);
+    L::store(b.lst + k, lst);
+    if constexpr (L::kWidth > 1)
+      L::store_i(b.bin_st + k, uses_bin_records<V>(p.st_axis) ? bin_offset(p.st_axis, lst) : L::splat_i(0));
   }
+}
+
+// Pass 2: cells and local coordinates, and the cell record offsets.
+template <class V, bool kSt, class B>
+GP_LANE void locate_points(const LookupPlan& p, B& b, std::size_t k) {
+  using L = Lanes<V>;
+  const V c = L::load(b.chi + k);
+  V i, t, j = c - c, u = j;
+  locate(p.chi_axis, c, b.bin_chi + k, i, t);
+  if constexpr (kSt) locate(p.st_axis, L::load(b.lst + k), b.bin_st + k, j, u);
   L::store(b.t + k, t);
   L::store(b.u + k, u);
   L::store_i(b.rec + k, L::index_of((j * p.n_chi_cells + i) * p.record_size));
@@ -84,7 +99,8 @@ GP_LANE void run(const LookupPlan& p, std::size_t n, const double* chi, const do
     const std::size_t m = std::min(kSize, n - k0);
     if constexpr (kSt)
       for (std::size_t k = 0; k < m; k += w) find_log_entries<V>(st + k0 + k, b, k);
-    for (std::size_t k = 0; k < m; k += w) locate_points<V, kSt>(p, chi + k0 + k, st + k0 + k, b, k);
+    for (std::size_t k = 0; k < m; k += w) clamp_points<V, kSt>(p, chi + k0 + k, st + k0 + k, b, k);
+    for (std::size_t k = 0; k < m; k += w) locate_points<V, kSt>(p, b, k);
     for (std::size_t k = 0; k < m; k += w)
       interpolate_points<V, kMono, kSt, kDerivs>(p, chi + k0 + k, st + k0 + k, b, k, g + k0 + k,
                                                  dg_dchi ? dg_dchi + k0 + k : sink_chi + k,
