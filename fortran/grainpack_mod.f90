@@ -16,10 +16,15 @@ module grainpack
   ! gp_family
   integer(c_int), parameter, public :: GP_FAMILY_ANY = 0, GP_FAMILY_DENDRITIC = 1, GP_FAMILY_GLOBULAR = 2
 
-  public :: gp_version, gp_dendrite_shape, gp_globular_shape, gp_stokes_number, &
-       gp_settling_velocity, gp_correlation_eq11, gp_table_open_builtin, gp_table_close, &
-       gp_packing_fraction, gp_status_message, gp_table_open_file_f, gp_table_open_builtin_family, &
-       gp_table_family, gp_packing_fraction_std
+  ! Every function of grainpack.h: the C names, with the C argument order; where C takes NULL
+  ! for an output it does not want, the Fortran argument is optional (leave it out). Strings
+  ! come back as Fortran strings (gp_status_message, gp_family_name_f, gp_table_provenance_f).
+  public :: gp_version, gp_dendrite_shape, gp_globular_shape, gp_spheroid_shape, &
+       gp_dendrite_theta_from_chi, gp_globular_xi_from_chi, gp_stokes_number, gp_drag_coefficient, &
+       gp_settling_velocity, gp_free_fall_velocity, gp_stokes_number_settling, gp_correlation_eq11, &
+       gp_table_open_builtin, gp_table_open_builtin_family, gp_table_open_file_f, gp_table_close, &
+       gp_family_name_f, gp_family_from_name_f, gp_table_family, gp_packing_fraction, gp_check_inputs, &
+       gp_packing_fraction_std, gp_table_range, gp_table_size, gp_table_provenance_f, gp_status_message
 
   interface
     subroutine gp_version(major, minor, patch) bind(C, name="gp_version")
@@ -30,12 +35,27 @@ module grainpack
          bind(C, name="gp_dendrite_shape")
       import :: c_int, c_double
       real(c_double), value :: theta_rad
-      real(c_double), intent(out) :: psi, chi, eta
+      real(c_double), intent(out), optional :: psi, chi, eta
     end function
     integer(c_int) function gp_globular_shape(xi, psi, chi, eta) bind(C, name="gp_globular_shape")
       import :: c_int, c_double
       real(c_double), value :: xi
-      real(c_double), intent(out) :: psi, chi, eta
+      real(c_double), intent(out), optional :: psi, chi, eta
+    end function
+    integer(c_int) function gp_spheroid_shape(aspect, psi, chi, eta) bind(C, name="gp_spheroid_shape")
+      import :: c_int, c_double
+      real(c_double), value :: aspect
+      real(c_double), intent(out), optional :: psi, chi, eta
+    end function
+    integer(c_int) function gp_dendrite_theta_from_chi(chi, theta_rad) bind(C, name="gp_dendrite_theta_from_chi")
+      import :: c_int, c_double
+      real(c_double), value :: chi
+      real(c_double), intent(out) :: theta_rad
+    end function
+    integer(c_int) function gp_globular_xi_from_chi(chi, xi) bind(C, name="gp_globular_xi_from_chi")
+      import :: c_int, c_double
+      real(c_double), value :: chi
+      real(c_double), intent(out) :: xi
     end function
     integer(c_int) function gp_stokes_number(rho_s, d, v_sed, mu_l, st) &
          bind(C, name="gp_stokes_number")
@@ -43,16 +63,36 @@ module grainpack
       real(c_double), value :: rho_s, d, v_sed, mu_l
       real(c_double), intent(out) :: st
     end function
+    integer(c_int) function gp_drag_coefficient(re, c_d) bind(C, name="gp_drag_coefficient")
+      import :: c_int, c_double
+      real(c_double), value :: re
+      real(c_double), intent(out) :: c_d
+    end function
     integer(c_int) function gp_settling_velocity(rho_s, rho_f, mu_f, d, g, v_sed, re) &
          bind(C, name="gp_settling_velocity")
       import :: c_int, c_double
       real(c_double), value :: rho_s, rho_f, mu_f, d, g
-      real(c_double), intent(out) :: v_sed, re
+      real(c_double), intent(out) :: v_sed
+      real(c_double), intent(out), optional :: re
+    end function
+    integer(c_int) function gp_free_fall_velocity(g, h, v) bind(C, name="gp_free_fall_velocity")
+      import :: c_int, c_double
+      real(c_double), value :: g, h
+      real(c_double), intent(out) :: v
+    end function
+    !> St of a grain settling at its terminal speed (Eq. 9 with Appendix A), and that speed.
+    integer(c_int) function gp_stokes_number_settling(rho_s, rho_l, mu_l, d, g, st, v_sed) &
+         bind(C, name="gp_stokes_number_settling")
+      import :: c_int, c_double
+      real(c_double), value :: rho_s, rho_l, mu_l, d, g
+      real(c_double), intent(out) :: st
+      real(c_double), intent(out), optional :: v_sed
     end function
     integer(c_int) function gp_correlation_eq11(chi, g, dg_dchi) bind(C, name="gp_correlation_eq11")
       import :: c_int, c_double
       real(c_double), value :: chi
-      real(c_double), intent(out) :: g, dg_dchi
+      real(c_double), intent(out) :: g
+      real(c_double), intent(out), optional :: dg_dchi
     end function
     integer(c_int) function gp_table_open_builtin(scheme, policy, table) &
          bind(C, name="gp_table_open_builtin")
@@ -77,7 +117,40 @@ module grainpack
       type(c_ptr), value :: table
       real(c_double), value :: chi, st
       real(c_double), intent(out) :: g_std
-      integer(c_int), intent(out) :: min_runs
+      integer(c_int), intent(out), optional :: min_runs
+    end function
+    !> The table's range (St, not log10 St); any argument may be left out.
+    integer(c_int) function gp_table_range(table, chi_min, chi_max, st_min, st_max) bind(C, name="gp_table_range")
+      import :: c_int, c_ptr, c_double
+      type(c_ptr), value :: table
+      real(c_double), intent(out), optional :: chi_min, chi_max, st_min, st_max
+    end function
+    integer(c_int) function gp_table_size(table, n_chi, n_st) bind(C, name="gp_table_size")
+      import :: c_int, c_ptr, c_size_t
+      type(c_ptr), value :: table
+      integer(c_size_t), intent(out), optional :: n_chi, n_st
+    end function
+    !> GP_OK, GP_WARN_CLAMPED or GP_ERR_DOMAIN for the batch, first_bad the 0-based index of
+    !> the first point outside its domain (or the table, with the error policy).
+    integer(c_int) function gp_check_inputs(table, n, chi, st, first_bad) bind(C, name="gp_check_inputs")
+      import :: c_int, c_ptr, c_size_t, c_double
+      type(c_ptr), value :: table
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: chi(*), st(*)
+      integer(c_size_t), intent(out), optional :: first_bad
+    end function
+    integer(c_int) function c_gp_family_from_name(name, family) bind(C, name="gp_family_from_name")
+      import :: c_int, c_char
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int), intent(out) :: family
+    end function
+    type(c_ptr) function c_gp_family_name(family) bind(C, name="gp_family_name")
+      import :: c_ptr, c_int
+      integer(c_int), value :: family
+    end function
+    type(c_ptr) function c_gp_table_provenance(table) bind(C, name="gp_table_provenance")
+      import :: c_ptr
+      type(c_ptr), value :: table
     end function
     integer(c_int) function c_gp_table_open_file(path, family, scheme, policy, table, errmsg, errlen) &
          bind(C, name="gp_table_open_file_family")
@@ -92,14 +165,15 @@ module grainpack
       import :: c_ptr
       type(c_ptr), value :: table
     end subroutine
-    !> Packing fraction at n points; pass c_null_ptr-free arrays (derivatives are required here).
+    !> Packing fraction at n points, and its partials where dg_dchi, dg_dst are given.
     integer(c_int) function gp_packing_fraction(table, n, chi, st, g, dg_dchi, dg_dst) &
          bind(C, name="gp_packing_fraction")
       import :: c_int, c_ptr, c_size_t, c_double
       type(c_ptr), value :: table
       integer(c_size_t), value :: n
       real(c_double), intent(in) :: chi(*), st(*)
-      real(c_double), intent(out) :: g(*), dg_dchi(*), dg_dst(*)
+      real(c_double), intent(out) :: g(*)
+      real(c_double), intent(out), optional :: dg_dchi(*), dg_dst(*)
     end function
     type(c_ptr) function c_gp_status_string(status) bind(C, name="gp_status_string")
       import :: c_ptr, c_int
@@ -109,20 +183,50 @@ module grainpack
 
 contains
 
+  ! A C string (NULL: empty) as a Fortran string.
+  function from_c_string(p) result(s)
+    type(c_ptr), intent(in) :: p
+    character(len=:), allocatable :: s
+    character(kind=c_char), pointer :: chars(:)
+    integer :: n
+    if (.not. c_associated(p)) then
+      s = ''
+      return
+    end if
+    call c_f_pointer(p, chars, [huge(0)])
+    n = 0
+    do while (chars(n + 1) /= c_null_char)
+      n = n + 1
+    end do
+    allocate(character(len=n) :: s)
+    s = transfer(chars(1:n), s)
+  end function
+
   !> Message text of a status code as a Fortran string.
   function gp_status_message(status) result(msg)
     integer(c_int), intent(in) :: status
     character(len=:), allocatable :: msg
-    character(kind=c_char), pointer :: chars(:)
-    integer :: n
-    call c_f_pointer(c_gp_status_string(status), chars, [256])
-    n = 0
-    do while (n < 256)
-      if (chars(n + 1) == c_null_char) exit
-      n = n + 1
-    end do
-    allocate(character(len=n) :: msg)
-    msg = transfer(chars(1:n), msg)
+    msg = from_c_string(c_gp_status_string(status))
+  end function
+
+  !> "any", "dendritic" or "globular".
+  function gp_family_name_f(family) result(name)
+    integer(c_int), intent(in) :: family
+    character(len=:), allocatable :: name
+    name = from_c_string(c_gp_family_name(family))
+  end function
+
+  integer(c_int) function gp_family_from_name_f(name, family) result(status)
+    character(len=*), intent(in) :: name
+    integer(c_int), intent(out) :: family
+    status = c_gp_family_from_name(trim(name) // c_null_char, family)
+  end function
+
+  !> The table's provenance lines.
+  function gp_table_provenance_f(table) result(text)
+    type(c_ptr), intent(in) :: table
+    character(len=:), allocatable :: text
+    text = from_c_string(c_gp_table_provenance(table))
   end function
 
   !> Opens a table file; on error, errmsg holds the reader's message (file, line, reason).

@@ -37,3 +37,11 @@ if(TARGET grainpack_python)
   set_tests_properties(python.api PROPERTIES LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg"
                        TIMEOUT 300)
 endif()
+if(TARGET grainpack_fortran)
+  # Every binding of the Fortran module (optional outputs left out where C takes NULL).
+  add_executable(fortran_api_test fortran/api_test.f90)
+  target_link_libraries(fortran_api_test PRIVATE grainpack::grainpack_fortran)
+  target_compile_options(fortran_api_test PRIVATE -Wall -Werror -fcheck=all -ffpe-trap=invalid,zero,overflow)
+  add_test(NAME fortran.api COMMAND fortran_api_test)
+  set_tests_properties(fortran.api PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "every binding checked")
+endif()

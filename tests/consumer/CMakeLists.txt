@@ -12,3 +12,12 @@ add_test(NAME consumer.installed_tree
           -DC_COMPILER=${CMAKE_C_COMPILER} "-DFortran_COMPILER=${CMAKE_Fortran_COMPILER}" -DDEMO_DIR=${PROJECT_SOURCE_DIR}/demo_solver
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(consumer.installed_tree PROPERTIES LABELS consumer TIMEOUT 300)
+# README's five lines, in C and in Fortran, as written.
+add_test(NAME consumer.readme_snippets
+  COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DCC=${CMAKE_C_COMPILER}
+          "-DFC=$<$<BOOL:${with_fortran}>:${CMAKE_Fortran_COMPILER}>"
+          "-DINCLUDES=${PROJECT_SOURCE_DIR}/include|${PROJECT_BINARY_DIR}/include"
+          -DMODDIR=${PROJECT_BINARY_DIR}/fortran/mod -DLIBDIR=$<TARGET_FILE_DIR:grainpack>
+          "-DFLIBDIR=$<$<BOOL:${with_fortran}>:$<TARGET_FILE_DIR:grainpack_fortran>>"
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.cmake)
+set_tests_properties(consumer.readme_snippets PROPERTIES LABELS consumer)

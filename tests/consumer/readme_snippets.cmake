@@ -1,0 +1,38 @@
+# README's five lines in C and in Fortran, compiled as written (C with -Wall -Wextra -Werror,
+# Fortran with -Wall -Werror) against the built library, and run. README, CC, FC (may be
+# empty), INCLUDES (|-list), MODDIR, LIBDIR, FLIBDIR, WORK.
+file(READ ${README} text)
+file(MAKE_DIRECTORY ${WORK})
+function(readme_block lang out)
+  string(REGEX MATCH "```${lang}\n([^`]*)```" m "${text}")
+  if(NOT m)
+    message(FATAL_ERROR "README has no ${lang} block")
+  endif()
+  set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+endfunction()
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}${err}")
+  endif()
+endfunction()
+readme_block(c code)
+# The block's first line is its include; the rest goes in main.
+string(REGEX REPLACE "^(#include[^\n]*\n)" "#include <stdio.h>\n\\1int main(void) {\n" code "${code}")
+file(WRITE ${WORK}/five_lines.c "${code}  return s < 0;\n}\n")
+set(inc)
+string(REPLACE "|" ";" INCLUDES "${INCLUDES}")
+foreach(d IN LISTS INCLUDES)
+  list(APPEND inc -I${d})
+endforeach()
+run("compiling README's C lines" ${CC} -std=c99 -Wall -Wextra -Werror ${inc} ${WORK}/five_lines.c -o ${WORK}/five_lines_c
+    -L${LIBDIR} -lgrainpack -Wl,-rpath,${LIBDIR})
+run("README's C lines" ${WORK}/five_lines_c)
+if(FC)
+  readme_block(fortran code)
+  file(WRITE ${WORK}/five_lines.f90 "program five_lines\n  use, intrinsic :: iso_c_binding\n  use grainpack\n  implicit none\n${code}  if (s < 0) error stop 1\nend program\n")
+  run("compiling README's Fortran lines" ${FC} -Wall -Werror -ffree-line-length-none -I${MODDIR} ${WORK}/five_lines.f90 -o ${WORK}/five_lines_f
+      -L${LIBDIR} -L${FLIBDIR} -lgrainpack_fortran -lgrainpack -Wl,-rpath,${LIBDIR} -Wl,-rpath,${FLIBDIR})
+  run("README's Fortran lines" ${WORK}/five_lines_f)
+endif()
+message(STATUS "README's lines compile cleanly and run")
