@@ -24,7 +24,8 @@ module grainpack
        gp_settling_velocity, gp_free_fall_velocity, gp_stokes_number_settling, gp_correlation_eq11, &
        gp_table_open_builtin, gp_table_open_builtin_family, gp_table_open_file_f, gp_table_close, &
        gp_family_name_f, gp_family_from_name_f, gp_table_family, gp_packing_fraction, gp_check_inputs, &
-       gp_packing_fraction_std, gp_table_range, gp_table_size, gp_table_provenance_f, gp_status_message
+       gp_packing_fraction_std, gp_table_range, gp_table_size, gp_table_provenance_f, gp_status_message, &
+       gp_describe_inputs_f
 
   interface
     subroutine gp_version(major, minor, patch) bind(C, name="gp_version")
@@ -139,6 +140,14 @@ module grainpack
       real(c_double), intent(in) :: chi(*), st(*)
       integer(c_size_t), intent(out), optional :: first_bad
     end function
+    integer(c_int) function c_gp_describe_inputs(table, n, chi, st, msg, msg_len) bind(C, name="gp_describe_inputs")
+      import :: c_int, c_ptr, c_size_t, c_double, c_char
+      type(c_ptr), value :: table
+      integer(c_size_t), value :: n
+      real(c_double), intent(in) :: chi(*), st(*)
+      character(kind=c_char), intent(out) :: msg(*)
+      integer(c_size_t), value :: msg_len
+    end function
     integer(c_int) function c_gp_family_from_name(name, family) bind(C, name="gp_family_from_name")
       import :: c_int, c_char
       character(kind=c_char), intent(in) :: name(*)
@@ -220,6 +229,23 @@ contains
     character(len=*), intent(in) :: name
     integer(c_int), intent(out) :: family
     status = c_gp_family_from_name(trim(name) // c_null_char, family)
+  end function
+
+  !> What is wrong with the first point gp_packing_fraction would refuse or clamp (its index
+  !> counts from 0, its value, the bound it breaks with the table's range), as a message.
+  integer(c_int) function gp_describe_inputs_f(table, n, chi, st, msg) result(status)
+    type(c_ptr), intent(in) :: table
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: chi(*), st(*)
+    character(len=*), intent(out) :: msg
+    character(kind=c_char) :: buf(400)
+    integer :: i
+    status = c_gp_describe_inputs(table, n, chi, st, buf, int(size(buf), c_size_t))
+    msg = ''
+    do i = 1, min(len(msg), size(buf))
+      if (buf(i) == c_null_char) exit
+      msg(i:i) = buf(i)
+    end do
   end function
 
   !> The table's provenance lines.

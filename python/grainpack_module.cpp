@@ -47,6 +47,18 @@ gp_family family_of(const std::string& s) {
   return f;
 }
 
+// An input as float64, refusing what is not a real number: strings ("0.6"), booleans (True
+// would be chi = 1), complex values (numpy would drop the imaginary part with a warning) and
+// other objects, naming the argument.
+py::object real_array(const py::object& x, const char* name) {
+  auto np = py::module_::import("numpy");
+  const py::object a = np.attr("asarray")(x);
+  const std::string kind = py::str(a.attr("dtype").attr("kind"));
+  if (kind == "f" || kind == "i" || kind == "u") return np.attr("asarray")(a, "float64");
+  const std::string what = kind == "b" ? "booleans" : kind == "c" ? "complex values" : kind == "U" || kind == "S" ? "strings" : "objects of dtype " + std::string(py::str(a.attr("dtype")));
+  throw py::type_error(std::string(name) + ": expected real numbers, got " + what);
+}
+
 class Table {
  public:
   Table(gp_table* t, std::string scheme, std::string range) : t_(t, gp_table_close), scheme_(std::move(scheme)), range_(std::move(range)) {}
@@ -66,7 +78,7 @@ class Table {
   // g (and its partials) at chi, St broadcast against each other; the shape of the broadcast.
   py::object packing_fraction(const py::object& chi_in, const py::object& st_in, bool derivatives) const {
     auto np = py::module_::import("numpy");
-    py::tuple b = np.attr("broadcast_arrays")(np.attr("asarray")(chi_in, "float64"), np.attr("asarray")(st_in, "float64"));
+    py::tuple b = np.attr("broadcast_arrays")(real_array(chi_in, "chi"), real_array(st_in, "st"));
     const Array chi = np.attr("ascontiguousarray")(b[0]), st = np.attr("ascontiguousarray")(b[1]);
     const py::tuple shape = py::tuple(b[0].attr("shape"));
     const std::size_t n = static_cast<std::size_t>(chi.size());
@@ -78,14 +90,11 @@ class Table {
                               derivatives ? d2.mutable_data() : nullptr);
     }
     if (s < 0 || s == GP_WARN_CLAMPED) {
-      std::size_t bad = n;
-      gp_check_inputs(t_.get(), n, chi.data(), st.data(), &bad);
-      std::ostringstream m;
-      m.precision(17);
-      m << gp_status_string(s);
-      if (bad < n) m << " (first at flat index " << bad << ": chi = " << chi.data()[bad] << ", St = " << st.data()[bad] << ")";
-      if (s < 0) throw Error(s, m.str());
-      py::module_::import("warnings").attr("warn")(m.str(), py::module_::import("grainpack").attr("ClampedWarning"), 2);
+      char why[400];
+      gp_describe_inputs(t_.get(), n, chi.data(), st.data(), why, sizeof why);
+      const std::string m = std::string(gp_status_string(s)) + ": " + why + " (points counted over the broadcast inputs, flat)";
+      if (s < 0) throw Error(s, m);
+      py::module_::import("warnings").attr("warn")(m, py::module_::import("grainpack").attr("ClampedWarning"), 2);
     }
     // The broadcast shape back, and a plain float for scalar inputs.
     auto out = [&](Array& a) -> py::object {
@@ -99,16 +108,23 @@ class Table {
   // Replica standard deviation and the smallest replica count at each point.
   py::tuple std_of(const py::object& chi_in, const py::object& st_in) const {
     auto np = py::module_::import("numpy");
-    py::tuple b = np.attr("broadcast_arrays")(np.attr("asarray")(chi_in, "float64"), np.attr("asarray")(st_in, "float64"));
+    py::tuple b = np.attr("broadcast_arrays")(real_array(chi_in, "chi"), real_array(st_in, "st"));
     const Array chi = np.attr("ascontiguousarray")(b[0]), st = np.attr("ascontiguousarray")(b[1]);
     const py::tuple shape = py::tuple(b[0].attr("shape"));
     Array sd(chi.size());
     py::array_t<int> runs(chi.size());
     for (py::ssize_t k = 0; k < chi.size(); ++k) {
       int r = 0;
-      check(gp_packing_fraction_std(t_.get(), chi.data()[k], st.data()[k], sd.mutable_data() + k, &r), "replica standard deviation");
+      const gp_status status = gp_packing_fraction_std(t_.get(), chi.data()[k], st.data()[k], sd.mutable_data() + k, &r);
+      if (status < 0) {
+        char why[400];
+        gp_describe_inputs(t_.get(), 1, chi.data() + k, st.data() + k, why, sizeof why);
+        throw Error(status, std::string("replica standard deviation: ") + gp_status_string(status) + ": " + why + " (flat index " + std::to_string(k) + ")");
+      }
       runs.mutable_data()[k] = r;
     }
+    // As packing_fraction does: plain numbers for scalar inputs, arrays of the broadcast shape else.
+    if (shape.size() == 0) return py::make_tuple(py::float_(sd.at(0)), py::int_(runs.at(0)));
     return py::make_tuple(sd.attr("reshape")(shape), runs.attr("reshape")(shape));
   }
 

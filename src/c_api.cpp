@@ -2,6 +2,7 @@
 // The C API: the only extern "C" code. No exception crosses this boundary.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <new>
@@ -340,6 +341,32 @@ gp_status gp_check_inputs(const gp_table* t, size_t n, const double* chi, const 
                           size_t* first_bad) {
   if (!t || (n > 0 && (!chi || !st))) return GP_ERR_NULL_ARG;
   return check_batch(*t, n, chi, st, first_bad);
+}
+
+gp_status gp_describe_inputs(const gp_table* t, size_t n, const double* chi, const double* st, char* msg,
+                             size_t msg_len) {
+  if (!t || (n > 0 && (!chi || !st)) || (!msg && msg_len > 0)) return GP_ERR_NULL_ARG;
+  size_t k = n;
+  const gp_status status = check_batch(*t, n, chi, st, &k);
+  char out[400];
+  const double c = k < n ? chi[k] : 0, s = k < n ? st[k] : 0;
+  char range[160];
+  std::snprintf(range, sizeof range, "the table's range (chi %.6g to %.6g, St %.6g to %.6g)", t->chi_lo, t->chi_hi, t->st_lo, t->st_hi);
+  if (k >= n)
+    std::snprintf(out, sizeof out, "all %zu points lie inside the table", n);
+  else if (!(c > 0 && c <= 1))
+    std::snprintf(out, sizeof out, "point %zu: chi = %.16g is outside the physical domain (0, 1]", k, c);
+  else if (!(s > 0) || !std::isfinite(s))
+    std::snprintf(out, sizeof out, "point %zu: St = %.16g is not a positive finite number", k, s);
+  else if (c < t->chi_lo || c > t->chi_hi)
+    std::snprintf(out, sizeof out, "point %zu: chi = %.16g is %s %s", k, c, c < t->chi_lo ? "below" : "above", range);
+  else
+    std::snprintf(out, sizeof out, "point %zu: St = %.16g is %s %s", k, s, s < t->st_lo ? "below" : "above", range);
+  if (msg_len > 0) {
+    std::strncpy(msg, out, msg_len - 1);
+    msg[msg_len - 1] = '\0';
+  }
+  return status;
 }
 
 gp_status gp_packing_fraction(const gp_table* t, size_t n, const double* chi, const double* st,

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -36,6 +37,16 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+// A value as an error message shows it: quoted, and cut to its first 40 characters when longer
+// (a megabyte of junk in one field is not echoed back whole).
+std::string shown(std::string_view v) {
+  constexpr std::size_t kMax = 40;
+  std::string out(1, '\'');
+  out.append(v.data(), std::min(v.size(), kMax));
+  if (v.size() <= kMax) return out.append(1, '\'');
+  return out.append("...' (").append(std::to_string(v.size())).append(" characters)");
+}
+
 // Parses a whole field as a double; rejects trailing characters, empty fields, NaN and inf.
 double parse_number(std::string_view field, const std::string& name, std::size_t line,
                     const char* column) {
@@ -43,11 +54,9 @@ double parse_number(std::string_view field, const std::string& name, std::size_t
   double v = 0;
   const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
   if (field.empty() || ec != std::errc() || ptr != field.data() + field.size())
-    fail(name, line, std::string("column ") + column + ": '" + std::string(field) +
-                         "' is not a number");
+    fail(name, line, std::string("column ") + column + ": " + shown(field) + " is not a number");
   if (!std::isfinite(v))
-    fail(name, line, std::string("column ") + column + ": non-finite value '" +
-                         std::string(field) + "'");
+    fail(name, line, std::string("column ") + column + ": non-finite value " + shown(field));
   return v;
 }
 
@@ -98,6 +107,8 @@ bool family_from_name(std::string_view name, Family& f) {
 TableData parse_table(std::string_view text, const std::string& name) {
   TableData t;
   if (text.empty()) fail(name, 1, "empty file");
+  if (text.substr(0, 3) == "\xEF\xBB\xBF")
+    fail(name, 1, "starts with a UTF-8 byte-order mark; a grainpack table is plain ASCII (save it without the mark)");
   // Binary or foreign data is named as such first, not by whatever defect comes to light next.
   constexpr std::string_view magic = "# grainpack-table v";
   if (text.substr(0, magic.size()) != magic)
@@ -126,7 +137,7 @@ TableData parse_table(std::string_view text, const std::string& name) {
       std::string_view vs = line.substr(magic.size());
       const auto [p, ec] = std::from_chars(vs.data(), vs.data() + vs.size(), version);
       if (ec != std::errc() || p != vs.data() + vs.size() || version < 1)
-        fail(name, 1, "bad format version '" + std::string(vs) + "'");
+        fail(name, 1, "bad format version " + shown(vs));
       if (version > kTableFormatVersion)
         throw VersionError(name + ":1: table format v" + std::to_string(version) +
                            " is newer than this library reads (v" +
@@ -148,7 +159,7 @@ TableData parse_table(std::string_view text, const std::string& name) {
         const auto [p, ec] =
             std::from_chars(value.data(), value.data() + value.size(), declared_rows);
         if (ec != std::errc() || p != value.data() + value.size() || declared_rows < 1)
-          fail(name, line_no, "'rows' must be a positive integer, got '" + value + "'");
+          fail(name, line_no, "'rows' must be a positive integer, got " + shown(value));
         continue;
       }
       if (key == "log10_st_extent") {
@@ -167,7 +178,7 @@ TableData parse_table(std::string_view text, const std::string& name) {
       }
       if (key == "family") {
         if (!family_from_name(value, t.family))
-          fail(name, line_no, "family must be dendritic, globular or any, got '" + value + "'");
+          fail(name, line_no, "family must be dendritic, globular or any, got " + shown(value));
         have_family = true;
       }
       t.meta.emplace_back(std::move(key), std::move(value));
@@ -175,8 +186,7 @@ TableData parse_table(std::string_view text, const std::string& name) {
     }
     if (!seen_columns) {
       if (trim(line) != kTableColumns)
-        fail(name, line_no, "expected column line '" + std::string(kTableColumns) + "', got '" +
-                                std::string(line) + "'");
+        fail(name, line_no, "expected column line '" + std::string(kTableColumns) + "', got " + shown(line));
       seen_columns = true;
       continue;
     }
@@ -204,6 +214,8 @@ TableData parse_table(std::string_view text, const std::string& name) {
       fail(name, line_no, "chi = " + number(r.chi) + " outside (0, 1]");
     if (!(r.g >= 0 && r.g <= 1)) fail(name, line_no, "g = " + number(r.g) + " outside [0, 1]");
     if (!(r.g_std >= 0)) fail(name, line_no, "g_std = " + number(r.g_std) + " is negative");
+    if (runs == 0 && r.g_std != 0)
+      fail(name, line_no, "g_std = " + number(r.g_std) + " with n_runs = 0: a node with no replica statistics has g_std 0 (docs/table_format.md)");
     if (!(runs >= 0 && runs == std::floor(runs) && runs < 1e9))
       fail(name, line_no, "n_runs = " + number(runs) + " is not a count");
     r.n_runs = static_cast<int>(runs);
@@ -267,6 +279,8 @@ TableData parse_table(std::string_view text, const std::string& name) {
 }
 
 TableData read_table_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a folder, not a table file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open for reading");
   std::ostringstream buf;

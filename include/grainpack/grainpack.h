@@ -194,6 +194,15 @@ GP_EXPORT gp_status gp_check_inputs(const gp_table* table, size_t n, const doubl
 
 /** Replica standard deviation of g at (chi, St), interpolated bilinearly from the table, and the
  *  smallest replica count of the cell's corners (0 where the table is not replica data). */
+/** What is wrong with the first point that gp_packing_fraction would reject or clamp, as a
+ *  sentence for an error message: its index, its values, and which bound it breaks (the
+ *  physical domain, or the table's range, named with its numbers), e.g.
+ *  "point 2: chi = 0.45 is below the table's range (chi 0.514 to 1, St 0.001 to 3.16e+05)".
+ *  All points fine: "all 4 points lie inside the table". NUL-terminated, cut to msg_len.
+ *  \return the status gp_packing_fraction would return for the batch */
+GP_EXPORT gp_status gp_describe_inputs(const gp_table* table, size_t n, const double* chi,
+                                       const double* st, char* msg, size_t msg_len);
+
 GP_EXPORT gp_status gp_packing_fraction_std(const gp_table* table, double chi, double st,
                                             double* g_std, int* min_runs);
 

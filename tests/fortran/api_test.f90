@@ -72,6 +72,9 @@ program api_test
   s = gp_check_inputs(t, 4_c_size_t, chis, sts, bad)
   call check(s == GP_ERR_DOMAIN .and. bad == 2, "gp_check_inputs names the first bad point")
   call check(len(gp_status_message(s)) > 0, "gp_status_message")
+  s = gp_describe_inputs_f(t, 4_c_size_t, chis, sts, msg)
+  call check(s == GP_ERR_DOMAIN .and. index(msg, "point 2: chi = 1.5 is outside the physical domain") == 1, &
+       "gp_describe_inputs_f")
   call gp_table_close(t)
   s = gp_table_open_builtin_family(GP_FAMILY_GLOBULAR, GP_SCHEME_BILINEAR, GP_RANGE_CLAMP, t)
   call check(s == GP_OK, "gp_table_open_builtin_family")

@@ -81,11 +81,12 @@ def test_clamped_inputs_warn_and_errors_raise(tmp_path):
     with warnings.catch_warnings(record=True) as w:
         warnings.simplefilter("always")
         t.packing_fraction([0.7, 0.3], 1.0)
-    assert any(issubclass(x.category, grainpack.ClampedWarning) and "flat index 1" in str(x.message) for x in w)
+    assert any(issubclass(x.category, grainpack.ClampedWarning) and "point 1: chi = 0.3 is below the table's range (chi 0.5 to 1, St 0.001 to 1000)"
+               in str(x.message) for x in w)
     strict = grainpack.Table(path, range="error")
     with pytest.raises(grainpack.Error) as e:
         strict.packing_fraction([0.7, 0.3], 1.0)
-    assert e.value.status == -2 and "chi = 0.29999" in str(e.value)
+    assert e.value.status == -2 and "point 1: chi = 0.3 is below the table's range (chi 0.5 to 1, St 0.001 to 1000)" in str(e.value)
     with pytest.raises(grainpack.Error):
         t.packing_fraction(float("nan"), 1.0)
     with pytest.raises(ValueError):
@@ -171,3 +172,24 @@ def test_family_is_read_and_checked(tmp_path):
             assert grainpack.Table.builtin(family=fam).family == fam
         except grainpack.Error as err:
             assert err.status == -8
+
+
+def test_inputs_that_are_not_real_numbers_are_refused(tmp_path):
+    t = grainpack.Table(write_table(tmp_path / "t.csv"))
+    for bad, what in [("0.6", "strings"), (True, "booleans"), (0.6 + 1j, "complex values"), ([0.6, "x"], "strings"),
+                      (np.array([0.6, None], dtype=object), "objects")]:
+        with pytest.raises(TypeError, match="chi: expected real numbers, got " + what):
+            t.packing_fraction(bad, 1.0)
+        with pytest.raises(TypeError, match="st: expected real numbers, got " + what):
+            t.std(0.6, bad)
+    assert t.packing_fraction(np.int64(1), 1) == t.packing_fraction(1.0, 1.0)  # integers are numbers
+
+
+def test_every_lookup_returns_the_same_types(tmp_path):
+    t = grainpack.Table(write_table(tmp_path / "t.csv"))
+    g = t.packing_fraction(0.7, 1.0)
+    sd, runs = t.std(0.7, 1.0)
+    assert type(g) is float and type(sd) is float and type(runs) is int
+    gs = t.packing_fraction([0.7, 0.8], 1.0)
+    sds, runss = t.std([0.7, 0.8], 1.0)
+    assert gs.shape == sds.shape == runss.shape == (2,)

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -180,5 +182,30 @@ TEST_P(ShippedTableTest, MonotoneSchemeStaysInItsCellRange) {
 INSTANTIATE_TEST_SUITE_P(Builtin, ShippedTableTest,
                          ::testing::Combine(::testing::Values(GP_FAMILY_DENDRITIC, GP_FAMILY_GLOBULAR),
                                             ::testing::Values(GP_SCHEME_BILINEAR, GP_SCHEME_MONOTONE)));
+
+}  // namespace
+
+namespace {
+
+TEST(DescribeInputsTest, NamesThePointAndTheTableRange) {
+  gp_table* t = nullptr;
+  ASSERT_EQ(gp_table_open_builtin_family(GP_FAMILY_DENDRITIC, GP_SCHEME_MONOTONE, GP_RANGE_ERROR, &t), GP_OK);
+  double lo, hi, st_lo, st_hi;
+  gp_table_range(t, &lo, &hi, &st_lo, &st_hi);
+  const double chi[3] = {0.6, 0.3, 1.5}, st[3] = {1, 1, 1};
+  char msg[256];
+  EXPECT_EQ(gp_describe_inputs(t, 3, chi, st, msg, sizeof msg), GP_ERR_DOMAIN);
+  char want[200];
+  std::snprintf(want, sizeof want, "point 1: chi = 0.3 is below the table's range (chi %.6g to %.6g, St %.6g to %.6g)", lo, hi, st_lo, st_hi);
+  EXPECT_STREQ(msg, want);
+  const double st_high[1] = {1e9};
+  EXPECT_EQ(gp_describe_inputs(t, 1, chi, st_high, msg, sizeof msg), GP_ERR_DOMAIN);
+  EXPECT_NE(std::string(msg).find("point 0: St = 1000000000 is above the table's range (chi "), std::string::npos) << msg;
+  EXPECT_EQ(gp_describe_inputs(t, 1, chi, st, msg, sizeof msg), GP_OK);
+  EXPECT_STREQ(msg, "all 1 points lie inside the table");
+  EXPECT_EQ(gp_describe_inputs(t, 3, chi + 2, st, msg, 12), GP_ERR_DOMAIN);  // cut, terminated
+  EXPECT_EQ(std::string(msg).size(), 11u);
+  gp_table_close(t);
+}
 
 }  // namespace

@@ -120,6 +120,31 @@ TEST(TableReaderTest, RejectsMalformedHeaders) {
   expect_rejected(replace(kGood, "0.5,0,0.32,0.01,10\n", "0.5,0,0.32,0.01,10\n\n"), 7, "blank line");
 }
 
+TEST(TableReaderTest, NamesTheCauseOfWhatItRefuses) {
+  // A byte-order mark is named, not "not a grainpack table".
+  expect_rejected("\xEF\xBB\xBF" + kGood, 1, "UTF-8 byte-order mark");
+  // A node without replica statistics has no scatter (docs/table_format.md).
+  expect_rejected(replace(kGood, "0.5,0,0.32,0.01,10", "0.5,0,0.32,0.017,0"), 6, "g_std = 0.017 with n_runs = 0");
+  EXPECT_NO_THROW(parse_table(replace(kGood, "0.5,0,0.32,0.01,10", "0.5,0,0.32,0,0"), "t.csv"));
+  // A 10 MB bad token: its first 40 characters and its length, not the whole of it.
+  const std::string junk(10'000'000, 'x');
+  try {
+    parse_table(replace(kGood, "0.5,0,0.32,0.01,10", "0.5,0," + junk + ",0.01,10"), "t.csv");
+    ADD_FAILURE() << "accepted";
+  } catch (const FormatError& e) {
+    const std::string msg = e.what();
+    EXPECT_LT(msg.size(), 200u);
+    EXPECT_NE(msg.find("(10000000 characters)"), std::string::npos) << msg;
+  }
+  // A folder is named as one.
+  try {
+    grainpack::detail::read_table_file("/tmp");
+    ADD_FAILURE() << "a folder was read";
+  } catch (const grainpack::detail::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("/tmp: is a folder, not a table file"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TableReaderTest, SingleStNodeNeedsAnExtent) {
   const std::string one = "# grainpack-table v1\n# rows: 2\nchi,log10_st,g,g_std,n_runs\n0.5,0,0.3,0,0\n1,0,0.6,0,0\n";
   expect_rejected(one, 5, "needs 'log10_st_extent");
