@@ -37,6 +37,7 @@ struct Opts {
          g = 9.81, v = NAN, free_fall_height = NAN, gap = 0.01, start = 10, rtol = 1e-9, chi_min = 0.5, chi_max = 1,
          chi_step = 0.01, lst_lo = -3, lst_hi = 1;
   bool clamp = false, sweep = false;
+  int digits = 6;  // significant digits of lookup's numbers (17: every bit)
 };
 
 // A given number, or the error that names the missing option.
@@ -173,7 +174,8 @@ int cmd_lookup(const Opts& o) {
     throw std::runtime_error(buf);
   }
   gp_packing_fraction_std(t, chi, st, &gstd, &runs);
-  std::printf("g=%.6f dg_dchi=%.6f dg_dst=%.6g g_std=%.4g min_runs=%d%s\n", g, dchi, dst, gstd, runs,
+  const int p = o.digits;
+  std::printf("g=%.*g dg_dchi=%.*g dg_dst=%.*g g_std=%.*g min_runs=%d%s\n", p, g, p, dchi, p, dst, p, gstd, runs,
               s == GP_WARN_CLAMPED ? "  (clamped to the table edge)" : "");
   gp_table_close(t);
   return 0;
@@ -398,6 +400,7 @@ int main(int argc, char** argv) {
   auto schemes = CLI::IsMember({"monotone", "bilinear"});
   lookup->add_option("--scheme", o.scheme, "monotone | bilinear [monotone]")->check(schemes);
   lookup->add_flag("--clamp", o.clamp, "evaluate a point outside the table at its edge (without: an error)");
+  lookup->add_option("--digits", o.digits, "significant digits printed, 1 to 17 (17: the double exactly) [6]")->check(CLI::Range(1, 17));
   auto* table = app.add_subcommand("table", "inspect, check, leave-one-out test or write table files");
   table->require_subcommand(1);
   auto* info = table->add_subcommand("info", "the table's header and grid");

@@ -51,7 +51,9 @@ typedef enum gp_scheme {
 /** The grain family a table is made for. Packings do not collapse on chi across families (at
  *  chi ~ 0.75 globular and dendritic grains differ by ~0.1), so a DEM table holds one family. */
 typedef enum gp_family {
-  GP_FAMILY_ANY = 0,       /**< not family-specific: the default table, a correlation, a v1 file */
+  GP_FAMILY_ANY = 0,       /**< not family-specific: a correlation, a v1 file; opening the built-in
+                                table of "any" gives the default table (the dendritic DEM table
+                                when this build has it), whose own family is dendritic */
   GP_FAMILY_DENDRITIC = 1, /**< dendritic envelopes (Sec. II A: cube and six pyramids), spheres at chi = 1 */
   GP_FAMILY_GLOBULAR = 2,  /**< globular envelopes (six spheres), spheres at chi = 1 */
   GP_FAMILY_INT_MIN_ = -2147483647 - 1, /* not families: see gp_range_policy */
@@ -64,7 +66,9 @@ typedef struct gp_table gp_table;
 GP_EXPORT const char* gp_status_string(gp_status status);
 
 /** Version of the library that is linked (compare with GP_VERSION_* of the header).
- *  \param[out] major, minor, patch  any may be NULL */
+ *  \param[out] major  may be NULL
+ *  \param[out] minor  may be NULL
+ *  \param[out] patch  may be NULL */
 GP_EXPORT void gp_version(int* major, int* minor, int* patch);
 
 /* ------------------------------------------------------------------------------------------ */
@@ -74,7 +78,9 @@ GP_EXPORT void gp_version(int* major, int* minor, int* patch);
 
 /** Dendrite envelope: central cube plus six square pyramids of apex angle theta, Eqs. (1),(2),(4).
  *  \param[in]  theta_rad  apex angle in radians, 0 < theta_rad < pi
- *  \param[out] psi, chi, eta  any may be NULL
+ *  \param[out] psi  sphericity, or NULL
+ *  \param[out] chi  d_env / l_env, or NULL
+ *  \param[out] eta  principal-section equivalent diameter / perimeter, or NULL
  *  \return GP_OK | GP_ERR_DOMAIN */
 GP_EXPORT gp_status gp_dendrite_shape(double theta_rad, double* psi, double* chi, double* eta);
 
@@ -94,7 +100,8 @@ GP_EXPORT gp_status gp_spheroid_shape(double aspect, double* psi, double* chi, d
 GP_EXPORT gp_status gp_dendrite_theta_from_chi(double chi, double* theta_rad);
 
 /** Inverse of gp_globular_shape: xi in [0, 1] whose chi equals the input.
- *  \return GP_OK | GP_ERR_DOMAIN | GP_ERR_NO_SOLUTION (chi outside [chi(xi=1), 1]) */
+ *  \return GP_OK | GP_ERR_DOMAIN (chi NaN or outside (0, 1]) | GP_ERR_NO_SOLUTION (chi in
+ *          (0, chi(xi = 1)): no globular envelope is that elongated) */
 GP_EXPORT gp_status gp_globular_xi_from_chi(double chi, double* xi);
 
 /* ------------------------------------------------------------------------------------------ */
@@ -134,7 +141,9 @@ GP_EXPORT gp_status gp_stokes_number_settling(double rho_s_kg_m3, double rho_l_k
 
 /** The paper's empirical fit, Eq. (11): g = 0.616 + 0.084 (1 - chi) - 1.340 (1 - chi)^2.
  *  A correlation of low-St DEM data for hexapods, not a table lookup; no St dependence.
- *  \param[in] chi in (0, 1]  \param[out] g, dg_dchi (either may be NULL)
+ *  \param[in]  chi      in (0, 1]
+ *  \param[out] g        may be NULL
+ *  \param[out] dg_dchi  may be NULL
  *  \return GP_OK | GP_ERR_DOMAIN (also where the fit turns negative, chi < 0.31) */
 GP_EXPORT gp_status gp_correlation_eq11(double chi, double* g, double* dg_dchi);
 
@@ -177,8 +186,9 @@ GP_EXPORT void gp_table_close(gp_table* table);
  *  \param[in]  chi  n shape parameters, each in (0, 1]
  *  \param[in]  st   n Stokes numbers, each finite and > 0
  *  \param[out] g    n envelope packing fractions [-]
- *  \param[out] dg_dchi, dg_dst  n derivatives, or NULL when not wanted. Where an input was
- *              clamped the derivative along it is 0 (the clamped function is flat there).
+ *  \param[out] dg_dchi  n derivatives along chi, or NULL when not wanted
+ *  \param[out] dg_dst   n derivatives along St, or NULL. Where an input was clamped the
+ *              derivative along it is 0 (the clamped function is flat there).
  *  \return GP_OK | GP_WARN_CLAMPED | GP_ERR_NULL_ARG | GP_ERR_DOMAIN. The whole batch is checked
  *          before anything is written: on error no output is touched.
  *  \note Thread-safe on a shared handle; does not allocate, print, throw or raise FP exceptions. */

@@ -21,3 +21,12 @@ add_test(NAME consumer.readme_snippets
           "-DFLIBDIR=$<$<BOOL:${with_fortran}>:$<TARGET_FILE_DIR:grainpack_fortran>>"
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.cmake)
 set_tests_properties(consumer.readme_snippets PROPERTIES LABELS consumer)
+# The public header's documentation comments are what clang's -Wdocumentation reads.
+find_program(GRAINPACK_CLANG_C clang)
+if(GRAINPACK_CLANG_C)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/header_doc.c "#include <grainpack/grainpack.h>\n")
+  add_test(NAME consumer.header_documentation
+    COMMAND ${GRAINPACK_CLANG_C} -std=c99 -Wdocumentation -Werror -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+            -I${PROJECT_BINARY_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/header_doc.c)
+  set_tests_properties(consumer.header_documentation PROPERTIES LABELS consumer)
+endif()

@@ -150,3 +150,9 @@ if(GRAINPACK_BUILD_DEMO)
             "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/demo_output_folder" -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_outputs.cmake)
   set_tests_properties(regression.demo_output_folder PROPERTIES LABELS regression)
 endif()
+# The CLI prints a node's value to every bit with --digits 17 (the dendritic table's node at
+# chi = 0.5142501686336539, St = 10, as written in tables/dem_dendritic.v2.csv).
+add_test(NAME regression.cli_lookup_full_precision
+  COMMAND grainpack_cli lookup --family dendritic --chi 0.5142501686336539 --st 10 --digits 17)
+set_tests_properties(regression.cli_lookup_full_precision PROPERTIES LABELS regression
+  PASS_REGULAR_EXPRESSION "^g=0\\.38277975182175261 ")
