@@ -51,7 +51,10 @@ fi
 if [ "$which" = suite ]; then
   configure build-asan-suite "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   cmake --build build-asan-suite -j2
-  ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1" ctest --test-dir build-asan-suite -j2 --output-on-failure \
-    -E '^(reliability|consumer)\.' --timeout 1800
+  # Open MPI's own allocations at MPI_Init are never freed: suppressed by library (its plugins
+  # kept loaded, and slow unwinding, so that the leak stacks reach those libraries).
+  OMPI_MCA_mca_base_component_disable_dlclose=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_openmpi.supp" \
+    ASAN_OPTIONS="detect_leaks=1:fast_unwind_on_malloc=0" UBSAN_OPTIONS="print_stacktrace=1" \
+    ctest --test-dir build-asan-suite -j2 --output-on-failure -E '^(reliability|consumer)\.' --timeout 1800 ${GP_SANITIZER_CTEST_ARGS:-}
 fi
 echo "sanitizers: $which passed"
