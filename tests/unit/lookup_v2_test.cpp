@@ -34,6 +34,9 @@ double g_at(const gp_table* t, double chi, double st, double* dchi = nullptr, do
 }
 
 class ShippedTableTest : public ::testing::TestWithParam<std::tuple<gp_family, gp_scheme>> {};
+// The tests of one scheme, on each built-in family.
+class ShippedBilinearTest : public ::testing::TestWithParam<gp_family> {};
+class ShippedMonotoneTest : public ::testing::TestWithParam<gp_family> {};
 
 TEST_P(ShippedTableTest, EveryNodeExactlyInSingleCallsAndBatches) {
   const auto [family, scheme] = GetParam();
@@ -55,11 +58,10 @@ TEST_P(ShippedTableTest, EveryNodeExactlyInSingleCallsAndBatches) {
   for (size_t k = 0; k < out.size(); ++k) EXPECT_EQ(out[k], want[k]) << k;
 }
 
-TEST_P(ShippedTableTest, NonUniformAxesLocateAsABinarySearch) {
+TEST_P(ShippedBilinearTest, NonUniformAxesLocateAsABinarySearch) {
   // Bilinear values from the nodes by a binary search, against the library's O(1) location.
-  const auto [family, scheme] = GetParam();
-  if (scheme != GP_SCHEME_BILINEAR) GTEST_SKIP() << "the bilinear form is the reference";
-  Handle h(family, scheme);
+  const gp_family family = GetParam();
+  Handle h(family, GP_SCHEME_BILINEAR);
   const auto d = data_of(family);
   const std::vector<double>&chi = d.chi, &lst = d.log10_st, &g = d.g;
   const size_t nc = chi.size(), ns = lst.size();
@@ -116,12 +118,11 @@ void worst_steps(const gp_table* t, double c0, double l0, double c1, double l1, 
   }
 }
 
-TEST_P(ShippedTableTest, MonotoneSchemeIsC1OnDenseRandomLines) {
+TEST_P(ShippedMonotoneTest, IsC1OnDenseRandomLines) {
   // Both partials change by less than 1e-3 across any step of 1e-7 along random lines over the
   // whole table (across every cell edge they meet, and inside cells), and across every node line.
-  const auto [family, scheme] = GetParam();
-  if (scheme != GP_SCHEME_MONOTONE) GTEST_SKIP() << "bilinear is C0 by design";
-  Handle h(family, scheme);
+  const gp_family family = GetParam();
+  Handle h(family, GP_SCHEME_MONOTONE);
   const auto d = data_of(family);
   struct {
     const std::vector<double>&chi, &lst;
@@ -157,10 +158,9 @@ TEST_P(ShippedTableTest, MonotoneSchemeIsC1OnDenseRandomLines) {
     }
 }
 
-TEST_P(ShippedTableTest, MonotoneSchemeStaysInItsCellRange) {
-  const auto [family, scheme] = GetParam();
-  if (scheme != GP_SCHEME_MONOTONE) GTEST_SKIP();
-  Handle h(family, scheme);
+TEST_P(ShippedMonotoneTest, StaysInItsCellRange) {
+  const gp_family family = GetParam();
+  Handle h(family, GP_SCHEME_MONOTONE);
   const auto d = data_of(family);
   const std::vector<double>&chi = d.chi, &lst = d.log10_st, &g = d.g;
   const size_t nc = chi.size(), ns = lst.size();
@@ -182,6 +182,8 @@ TEST_P(ShippedTableTest, MonotoneSchemeStaysInItsCellRange) {
 INSTANTIATE_TEST_SUITE_P(Builtin, ShippedTableTest,
                          ::testing::Combine(::testing::Values(GP_FAMILY_DENDRITIC, GP_FAMILY_GLOBULAR),
                                             ::testing::Values(GP_SCHEME_BILINEAR, GP_SCHEME_MONOTONE)));
+INSTANTIATE_TEST_SUITE_P(Builtin, ShippedBilinearTest, ::testing::Values(GP_FAMILY_DENDRITIC, GP_FAMILY_GLOBULAR));
+INSTANTIATE_TEST_SUITE_P(Builtin, ShippedMonotoneTest, ::testing::Values(GP_FAMILY_DENDRITIC, GP_FAMILY_GLOBULAR));
 
 }  // namespace
 
