@@ -153,12 +153,11 @@ constexpr double kSnap = 1e-12;
 
 // The bin record offset of x on a non-uniform axis with one node at most a bin, for locate()
 // to read in a later pass (an offset read back at once from a vector store stalls).
+// x is already clamped to the axis (x >= x0, so the scaled coordinate is >= 0 exactly).
 template <class V>
 GP_LANE typename Lanes<V>::I bin_offset(const AxisView& a, V x) {
   using L = Lanes<V>;
-  V s = (x - a.x0) * a.bin_inv_w;
-  s = select(s < 0.0, L::splat(0.0), s);
-  V b = floor_nonneg(s);
+  V b = floor_nonneg((x - a.x0) * a.bin_inv_w);
   b = select(b > static_cast<double>(a.n_bins - 1), L::splat(static_cast<double>(a.n_bins - 1)), b);
   return L::index_of(b * 4.0);
 }
@@ -191,8 +190,7 @@ GP_LANE void locate(const AxisView& a, V x, const std::int64_t* bin_off, V& cell
     const auto r = L::gather4(a.bin_records, bin_off);
     const V hinge = y - r.x[3];
     V coord = r.x[0] + r.x[1] * y + r.x[2] * select(hinge > 0.0, hinge, L::splat(0.0));
-    coord = select(coord < 0.0, L::splat(0.0), coord);
-    coord = select(coord > last + 1, L::splat(last + 1), coord);
+    coord = select(coord < 0.0, L::splat(0.0), coord);  // round-off at the axis' start
     cell = floor_nonneg(coord);
     cell = select(cell > last, L::splat(last), cell);
     t = coord - cell;
