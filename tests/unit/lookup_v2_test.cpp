@@ -205,7 +205,7 @@ TEST(DescribeInputsTest, NamesThePointAndTheTableRange) {
   EXPECT_NE(std::string(msg).find("point 0: St = 1000000000 is above the table's range (chi "), std::string::npos) << msg;
   EXPECT_EQ(gp_describe_inputs(t, 1, chi, st, msg, sizeof msg), GP_OK);
   EXPECT_STREQ(msg, "all 1 points lie inside the table");
-  EXPECT_EQ(gp_describe_inputs(t, 3, chi + 2, st, msg, 12), GP_ERR_DOMAIN);  // cut, terminated
+  EXPECT_EQ(gp_describe_inputs(t, 1, chi + 2, st, msg, 12), GP_ERR_DOMAIN);  // cut, terminated
   EXPECT_EQ(std::string(msg).size(), 11u);
   gp_table_close(t);
 }
