@@ -211,6 +211,18 @@ contains
     s = transfer(chars(1:n), s)
   end function
 
+  ! A NUL-terminated C buffer into a Fortran string (blank-padded, cut to its length).
+  subroutine from_c_buffer(buf, out)
+    character(kind=c_char), intent(in) :: buf(:)
+    character(len=*), intent(out) :: out
+    integer :: i
+    out = ''
+    do i = 1, min(len(out), size(buf))
+      if (buf(i) == c_null_char) exit
+      out(i:i) = buf(i)
+    end do
+  end subroutine
+
   !> Message text of a status code as a Fortran string.
   function gp_status_message(status) result(msg)
     integer(c_int), intent(in) :: status
@@ -239,13 +251,8 @@ contains
     real(c_double), intent(in) :: chi(*), st(*)
     character(len=*), intent(out) :: msg
     character(kind=c_char) :: buf(400)
-    integer :: i
     status = c_gp_describe_inputs(table, n, chi, st, buf, int(size(buf), c_size_t))
-    msg = ''
-    do i = 1, min(len(msg), size(buf))
-      if (buf(i) == c_null_char) exit
-      msg(i:i) = buf(i)
-    end do
+    call from_c_buffer(buf, msg)
   end function
 
   !> The table's provenance lines.
@@ -265,16 +272,11 @@ contains
     integer(c_int), intent(in), optional :: family
     character(kind=c_char) :: buf(512)
     integer(c_int) :: fam
-    integer :: i
     fam = GP_FAMILY_ANY
     if (present(family)) fam = family
     status = c_gp_table_open_file(trim(path) // c_null_char, fam, scheme, policy, table, buf, &
          int(size(buf), c_size_t))
-    errmsg = ''
-    do i = 1, min(len(errmsg), size(buf))
-      if (buf(i) == c_null_char) exit
-      errmsg(i:i) = buf(i)
-    end do
+    call from_c_buffer(buf, errmsg)
   end function
 
 end module grainpack

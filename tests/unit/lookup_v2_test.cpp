@@ -20,6 +20,8 @@ struct Handle {
   gp_table* t = nullptr;
   Handle(gp_family f, gp_scheme s) { EXPECT_EQ(gp_table_open_builtin_family(f, s, GP_RANGE_ERROR, &t), GP_OK); }
   ~Handle() { gp_table_close(t); }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
 };
 
 // The built-in table's data, read from the file it was compiled from.
@@ -32,6 +34,13 @@ double g_at(const gp_table* t, double chi, double st, double* dchi = nullptr, do
   EXPECT_GE(gp_packing_fraction(t, 1, &chi, &st, &g, dchi, dst), 0);
   return g;
 }
+
+// A built-in table open with a scheme, and the data it was compiled from.
+struct Shipped {
+  Handle h;
+  grainpack::detail::TableData d;
+  Shipped(gp_family f, gp_scheme s) : h(f, s), d(data_of(f)) {}
+};
 
 class ShippedTableTest : public ::testing::TestWithParam<std::tuple<gp_family, gp_scheme>> {};
 // The tests of one scheme, on each built-in family.
@@ -60,10 +69,9 @@ TEST_P(ShippedTableTest, EveryNodeExactlyInSingleCallsAndBatches) {
 
 TEST_P(ShippedBilinearTest, NonUniformAxesLocateAsABinarySearch) {
   // Bilinear values from the nodes by a binary search, against the library's O(1) location.
-  const gp_family family = GetParam();
-  Handle h(family, GP_SCHEME_BILINEAR);
-  const auto d = data_of(family);
-  const std::vector<double>&chi = d.chi, &lst = d.log10_st, &g = d.g;
+  const Shipped s(GetParam(), GP_SCHEME_BILINEAR);
+  const Handle& h = s.h;
+  const std::vector<double>&chi = s.d.chi, &lst = s.d.log10_st, &g = s.d.g;
   const size_t nc = chi.size(), ns = lst.size();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uc(chi.front(), chi.back()), ul(lst.front(), lst.back());
@@ -159,10 +167,9 @@ TEST_P(ShippedMonotoneTest, IsC1OnDenseRandomLines) {
 }
 
 TEST_P(ShippedMonotoneTest, StaysInItsCellRange) {
-  const gp_family family = GetParam();
-  Handle h(family, GP_SCHEME_MONOTONE);
-  const auto d = data_of(family);
-  const std::vector<double>&chi = d.chi, &lst = d.log10_st, &g = d.g;
+  const Shipped s(GetParam(), GP_SCHEME_MONOTONE);
+  const Handle& h = s.h;
+  const std::vector<double>&chi = s.d.chi, &lst = s.d.log10_st, &g = s.d.g;
   const size_t nc = chi.size(), ns = lst.size();
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u01(0, 1);
