@@ -126,49 +126,6 @@ std::vector<double> pchip_slopes(const double* v, std::size_t stride, const Axis
   return m;
 }
 
-// The 4 x 4 Bernstein control net of a cell's bicubic Hermite surface (cross partials zero),
-// net[k][l] with k along chi and l along log10 St: the surface lies in the net's hull, and is
-// monotone in a direction where the net is.
-using Net = std::array<std::array<double, 4>, 4>;
-Net control_net(const double p[4], const double a[4], const double b[4]) {
-  Net n{};
-  for (int l : {0, 3}) {
-    const int r = l == 0 ? 0 : 2;  // corner row: p00, p10 at u = 0; p01, p11 at u = 1
-    n[0][l] = p[r];
-    n[1][l] = p[r] + a[r] / 3;
-    n[2][l] = p[r + 1] - a[r + 1] / 3;
-    n[3][l] = p[r + 1];
-  }
-  const double s0[4] = {b[0], b[0], b[1], b[1]}, s1[4] = {b[2], b[2], b[3], b[3]};
-  for (int k = 0; k < 4; ++k) {
-    n[k][1] = n[k][0] + s0[k] / 3;
-    n[k][2] = n[k][3] - s1[k] / 3;
-  }
-  return n;
-}
-
-// Whether the net keeps the surface within the corners' range, and monotone along each axis on
-// which both edges of the cell are monotone the same way.
-bool net_is_admissible(const Net& n, const double p[4]) {
-  const double lo = std::min({p[0], p[1], p[2], p[3]}), hi = std::max({p[0], p[1], p[2], p[3]});
-  const double tol = 1e-14 * std::max(1.0, std::abs(hi));
-  for (const auto& row : n)
-    for (double c : row)
-      if (c < lo - tol || c > hi + tol) return false;
-  auto direction = [](double a0, double a1, double b0, double b1) {  // +1, -1, or 0 (none)
-    if (a1 >= a0 && b1 >= b0) return 1;
-    if (a1 <= a0 && b1 <= b0) return -1;
-    return 0;
-  };
-  const int along_chi = direction(p[0], p[1], p[2], p[3]), along_st = direction(p[0], p[2], p[1], p[3]);
-  for (int k = 0; k < 4; ++k)
-    for (int l = 0; l < 4; ++l) {
-      if (along_chi && k < 3 && along_chi * (n[k + 1][l] - n[k][l]) < -tol) return false;
-      if (along_st && l < 3 && along_st * (n[k][l + 1] - n[k][l]) < -tol) return false;
-    }
-  return true;
-}
-
 }  // namespace
 
 void Interpolator::build_bicubic(const TableData& t) {
@@ -184,45 +141,100 @@ void Interpolator::build_bicubic(const TableData& t) {
       const auto m = pchip_slopes(&g[i], nc_, st_, ns_);
       for (std::size_t j = 0; j < ns_; ++j) gy[j * nc_ + i] = m[j];
     }
-  // Limit: shrink the partials of every corner of a cell whose control net leaves its corner
-  // range or its monotone directions, until none does (all partials zero always pass: the
-  // surface is then a convex blend of the corners).
+  // Cross partials: d/dlog10St of the chi slopes (central differences, one-sided at the ends):
+  // a smooth surface's twist, which zero cross partials would flatten.
+  std::vector<double> gxy(nc_ * ns_, 0.0);
+  if (ns_ > 1)
+    for (std::size_t j = 0; j < ns_; ++j) {
+      const std::size_t ja = j > 0 ? j - 1 : j, jb = j + 1 < ns_ ? j + 1 : j;
+      const double dl = st_.node(jb) - st_.node(ja);
+      for (std::size_t i = 0; i < nc_; ++i) gxy[j * nc_ + i] = (gx[jb * nc_ + i] - gx[ja * nc_ + i]) / dl;
+    }
+  // Limit, node by node, so that every cell's Bernstein control net lies in that cell's corner
+  // range (the surface lies in the net's hull). Each non-corner control point depends on one
+  // corner's data only: next to a node along chi, p + s h gx / 3; along St, p + s k gy / 3; inside,
+  // those plus s s' h k gxy / 9 (s, s' = +1 or -1 by the side of the cell the node is on). So
+  // gx and gy are clamped into intervals that contain 0, scaled together where their joint
+  // point leaves a cell's range, and gxy clamped into the intersection of its intervals (which
+  // contains 0 then). Clamps and ratios: the surface depends continuously on the data.
   const std::size_t ncell_st = ns_ > 1 ? ns_ - 1 : 1;
-  std::vector<double> scale(nc_ * ns_, 1.0);
+  auto range_of = [&](std::size_t i, std::size_t j) {  // cell (i, j)'s corner range
+    const std::size_t j1 = ns_ > 1 ? j + 1 : j;
+    const double c[4] = {g[j * nc_ + i], g[j * nc_ + i + 1], g[j1 * nc_ + i], g[j1 * nc_ + i + 1]};
+    return std::pair{std::min({c[0], c[1], c[2], c[3]}), std::max({c[0], c[1], c[2], c[3]})};
+  };
+  struct Side {
+    std::size_t i, j;   // the cell
+    double sa, sb;      // +1: the node is at the cell's low chi (St) side, -1: at its high side
+  };
+  std::size_t changed = 0;
+  for (std::size_t j = 0; j < ns_; ++j)
+    for (std::size_t i = 0; i < nc_; ++i) {
+      const std::size_t q = j * nc_ + i;
+      const double p = g[q], gx0 = gx[q], gy0 = gy[q], gxy0 = gxy[q];
+      Side sides[4];
+      int n = 0;
+      for (int di : {0, 1})
+        for (int dj : {0, 1}) {
+          if ((di == 1 && i == 0) || (di == 0 && i + 1 == nc_)) continue;
+          if (ns_ > 1 && ((dj == 1 && j == 0) || (dj == 0 && j + 1 == ns_))) continue;
+          if (ns_ == 1 && dj == 1) continue;
+          sides[n++] = Side{i - di, ns_ > 1 ? j - dj : 0, di ? -1.0 : 1.0, dj ? -1.0 : 1.0};
+        }
+      for (int k = 0; k < n; ++k) {  // gx and gy each into its interval (it holds 0)
+        const auto [lo, hi] = range_of(sides[k].i, sides[k].j);
+        const double h = chi_.width(sides[k].i), w = sides[k].sa * h / 3;
+        gx[q] = std::clamp(gx[q], std::min((lo - p) / w, (hi - p) / w), std::max((lo - p) / w, (hi - p) / w));
+        if (ns_ > 1) {
+          const double kk = st_.width(sides[k].j), v = sides[k].sb * kk / 3;
+          gy[q] = std::clamp(gy[q], std::min((lo - p) / v, (hi - p) / v), std::max((lo - p) / v, (hi - p) / v));
+        }
+      }
+      if (ns_ > 1) {
+        double mu = 1;  // gx and gy together, where their joint point leaves a range
+        for (int k = 0; k < n; ++k) {
+          const auto [lo, hi] = range_of(sides[k].i, sides[k].j);
+          const double d = sides[k].sa * chi_.width(sides[k].i) * gx[q] / 3 + sides[k].sb * st_.width(sides[k].j) * gy[q] / 3;
+          if (p + d > hi) mu = std::min(mu, (hi - p) / d);
+          if (p + d < lo) mu = std::min(mu, (lo - p) / d);
+        }
+        gx[q] *= mu;
+        gy[q] *= mu;
+        double xlo = -std::numeric_limits<double>::infinity(), xhi = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < n; ++k) {
+          const auto [lo, hi] = range_of(sides[k].i, sides[k].j);
+          const double h = chi_.width(sides[k].i), kk = st_.width(sides[k].j);
+          const double qq = p + sides[k].sa * h * gx[q] / 3 + sides[k].sb * kk * gy[q] / 3, w = sides[k].sa * sides[k].sb * h * kk / 9;
+          xlo = std::max(xlo, std::min((lo - qq) / w, (hi - qq) / w));
+          xhi = std::min(xhi, std::max((lo - qq) / w, (hi - qq) / w));
+        }
+        gxy[q] = xlo <= xhi ? std::clamp(gxy[q], xlo, xhi) : 0.0;
+      }
+      changed += gx[q] != gx0 || gy[q] != gy0 || gxy[q] != gxy0;
+    }
+  limited_corners_ = changed;
   auto corner = [&](std::size_t i, std::size_t j, int c) {  // index of corner c of cell (i, j)
     const std::size_t jj = ns_ > 1 ? j + (c >> 1) : j;
     return jj * nc_ + i + (c & 1);
   };
-  auto cell_data = [&](std::size_t i, std::size_t j, double p[4], double a[4], double b[4]) {
+  auto cell_data = [&](std::size_t i, std::size_t j, double pv[4], double av[4], double bv[4], double xv[4]) {
     const double h = chi_.width(i), k = ns_ > 1 ? st_.width(j) : 0.0;
     for (int c = 0; c < 4; ++c) {
       const std::size_t q = corner(i, j, c);
-      p[c] = g[q];
-      a[c] = h * gx[q] * scale[q];
-      b[c] = k * gy[q] * scale[q];
+      pv[c] = g[q];
+      av[c] = h * gx[q];
+      bv[c] = k * gy[q];
+      xv[c] = h * k * gxy[q];
     }
   };
-  for (int pass = 0; pass < 200; ++pass) {
-    bool changed = false;
-    for (std::size_t j = 0; j < ncell_st; ++j)
-      for (std::size_t i = 0; i + 1 < nc_; ++i) {
-        double p[4], a[4], b[4];
-        cell_data(i, j, p, a, b);
-        if (net_is_admissible(control_net(p, a, b), p)) continue;
-        for (int c = 0; c < 4; ++c) scale[corner(i, j, c)] *= pass < 100 ? 0.8 : 0.0;
-        changed = true;
-      }
-    if (!changed) break;
-  }
-  for (double s : scale) limited_corners_ += s < 1.0;
-  cells_.resize(ncell_st * (nc_ - 1) * 16);
+  cells_.resize(ncell_st * (nc_ - 1) * 20);
   for (std::size_t j = 0; j < ncell_st; ++j)
     for (std::size_t i = 0; i + 1 < nc_; ++i) {
-      double* r = &cells_[(j * (nc_ - 1) + i) * 16];
-      cell_data(i, j, r, r + 4, r + 8);
-      r[12] = chi_iw_[i];
-      r[13] = st_iw_[ns_ > 1 ? j : 0];
-      r[14] = r[15] = 0;
+      double* r = &cells_[(j * (nc_ - 1) + i) * 20];
+      cell_data(i, j, r, r + 4, r + 8, r + 12);
+      r[16] = chi_iw_[i];
+      r[17] = st_iw_[ns_ > 1 ? j : 0];
+      r[18] = r[19] = 0;
     }
 }
 

@@ -123,11 +123,12 @@ class Interpolator {
   AxisView chi_view() const { return view(chi_, chi_iw_); }
   AxisView st_view() const { return view(st_, st_iw_); }
   // Doubles per cell record of the scheme (8 bilinear, 16 monotone).
-  std::int64_t record_size() const { return scheme_ == Scheme::kMonotone ? 16 : 8; }
+  std::int64_t record_size() const { return scheme_ == Scheme::kMonotone ? 20 : 8; }
   // Per cell (St-major), bilinear: g00, g10, g01, g11, then the partials' pieces
   // (g10 - g00) / h_chi, twist / h_chi, (g01 - g00) / h_lst, twist / h_lst.
   // Monotone (bicubic Hermite): g00, g10, g01, g11; h_chi times dg/dchi at the four corners;
-  // h_lst times dg/dlst at the four corners; 1 / h_chi, 1 / h_lst, 0, 0.
+  // h_lst times dg/dlst at the four corners; h_chi h_lst times the cross partial at the four
+  // corners; 1 / h_chi, 1 / h_lst, 0, 0.
   const double* cells() const { return cells_.data(); }
   // How many corners' partials the range and monotonicity limits scaled down at load.
   std::size_t limited_corners() const { return limited_corners_; }
@@ -256,8 +257,8 @@ GP_LANE Hermite<V> hermite_slope(V t) {  // d/dt of the basis
 }
 
 // Monotone, C1: the bicubic Hermite surface on the cell's corner values and corner partials
-// (chosen once at load: PCHIP slopes along each axis, limited so that the surface stays within
-// the corner range of every cell and keeps monotone data monotone; cross partials zero). The
+// (chosen once at load: PCHIP slopes along each axis and cross partials from their differences,
+// limited so that the surface stays within the corner range of every cell). The
 // partials are shared by the cells around a node, so g and both partials are continuous
 // everywhere.
 template <class V, bool kStAxis, bool kDerivs>
@@ -270,24 +271,26 @@ GP_LANE LaneEval<V> bicubic(const double* cells, const std::int64_t* rec, V t, V
   if constexpr (!kStAxis) {
     e.g = row0;
     if constexpr (kDerivs) {
-      const auto w = L::gather4(cells + 12, rec);
+      const auto w = L::gather4(cells + 16, rec);
       const Hermite<V> dt = hermite_slope(t);
       e.dg_dchi = (dt.h0 * p.x[0] + dt.h1 * p.x[1] + dt.g0 * a.x[0] + dt.g1 * a.x[1]) * w.x[0];
       e.dg_dlst = t - t;
     }
     return e;
   }
-  const auto b = L::gather4(cells + 8, rec);
+  const auto b = L::gather4(cells + 8, rec), x = L::gather4(cells + 12, rec);
   const Hermite<V> hu = hermite(u);
   const V row1 = ht.h0 * p.x[2] + ht.h1 * p.x[3] + ht.g0 * a.x[2] + ht.g1 * a.x[3];
-  const V slope0 = ht.h0 * b.x[0] + ht.h1 * b.x[1], slope1 = ht.h0 * b.x[2] + ht.h1 * b.x[3];
+  const V slope0 = ht.h0 * b.x[0] + ht.h1 * b.x[1] + ht.g0 * x.x[0] + ht.g1 * x.x[1];
+  const V slope1 = ht.h0 * b.x[2] + ht.h1 * b.x[3] + ht.g0 * x.x[2] + ht.g1 * x.x[3];
   e.g = (hu.h0 * row0 + hu.h1 * row1) + (hu.g0 * slope0 + hu.g1 * slope1);
   if constexpr (kDerivs) {
-    const auto w = L::gather4(cells + 12, rec);
+    const auto w = L::gather4(cells + 16, rec);
     const Hermite<V> dt = hermite_slope(t), du = hermite_slope(u);
     const V drow0 = dt.h0 * p.x[0] + dt.h1 * p.x[1] + dt.g0 * a.x[0] + dt.g1 * a.x[1];
     const V drow1 = dt.h0 * p.x[2] + dt.h1 * p.x[3] + dt.g0 * a.x[2] + dt.g1 * a.x[3];
-    const V dslope0 = dt.h0 * b.x[0] + dt.h1 * b.x[1], dslope1 = dt.h0 * b.x[2] + dt.h1 * b.x[3];
+    const V dslope0 = dt.h0 * b.x[0] + dt.h1 * b.x[1] + dt.g0 * x.x[0] + dt.g1 * x.x[1];
+    const V dslope1 = dt.h0 * b.x[2] + dt.h1 * b.x[3] + dt.g0 * x.x[2] + dt.g1 * x.x[3];
     e.dg_dchi = ((hu.h0 * drow0 + hu.h1 * drow1) + (hu.g0 * dslope0 + hu.g1 * dslope1)) * w.x[0];
     e.dg_dlst = ((du.h0 * row0 + du.h1 * row1) + (du.g0 * slope0 + du.g1 * slope1)) * w.x[1];
   }

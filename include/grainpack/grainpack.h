@@ -44,8 +44,7 @@ typedef enum gp_scheme {
   GP_SCHEME_BILINEAR = 0, /**< C0, piecewise bilinear in (chi, log10 St) */
   GP_SCHEME_MONOTONE = 1, /**< bicubic Hermite in (chi, log10 St) on corner partials chosen at
                                open (PCHIP along each axis, limited): C1 everywhere, never leaves
-                               the range of the four cell corners, keeps monotone data monotone,
-                               returns every node exactly */
+                               the range of the four cell corners, returns every node exactly */
   GP_SCHEME_INT_MIN_ = -2147483647 - 1, /* not schemes: see gp_range_policy */
   GP_SCHEME_INT_MAX_ = 2147483647
 } gp_scheme;
