@@ -111,6 +111,22 @@ void Interpolator::build_bilinear(const TableData& t) {
 
 namespace {
 
+// Interior node between secants da (width ha) and db (width hb): the weighted harmonic mean
+// (w1 + w2) da db / (w1 db + w2 da), zero where the secants differ in sign (a local extremum or
+// a flat stretch: zero keeps the curve inside the data range).
+double interior_slope(double ha, double hb, double da, double db) {
+  const double w1 = 2 * hb + ha, w2 = hb + 2 * ha;
+  if (!(da * db > 0.0)) return 0.0;
+  return (w1 + w2) * da * db * (1.0 / (w1 * db + w2 * da));
+}
+
+// One-sided three-point end slope at the node before secant d0 (width h0), limited as in PCHIP.
+double end_slope(double h0, double h1, double d0, double d1) {
+  const double d = ((2 * h0 + h1) * d0 - h0 * d1) * (1.0 / (h0 + h1));
+  if (d * d0 <= 0.0) return 0.0;
+  return d0 * d1 <= 0.0 && std::abs(d) > 3 * std::abs(d0) ? 3 * d0 : d;
+}
+
 // PCHIP node slopes (Fritsch-Butland interior, limited three-point ends) of values v[k * stride],
 // k < n, on nodes x.
 std::vector<double> pchip_slopes(const double* v, std::size_t stride, const Axis& x, std::size_t n) {
@@ -120,9 +136,9 @@ std::vector<double> pchip_slopes(const double* v, std::size_t stride, const Axis
     d[k] = (v[(k + 1) * stride] - v[k * stride]) / h[k];
   }
   if (n == 2) return {d[0], d[0]};
-  for (std::size_t k = 1; k + 1 < n; ++k) m[k] = interior_slope(h[k - 1], h[k], d[k - 1], d[k]).d;
-  m[0] = end_slope(h[0], h[1], d[0], d[1]).d;
-  m[n - 1] = end_slope(h[n - 2], h[n - 3], d[n - 2], d[n - 3]).d;
+  for (std::size_t k = 1; k + 1 < n; ++k) m[k] = interior_slope(h[k - 1], h[k], d[k - 1], d[k]);
+  m[0] = end_slope(h[0], h[1], d[0], d[1]);
+  m[n - 1] = end_slope(h[n - 2], h[n - 3], d[n - 2], d[n - 3]);
   return m;
 }
 

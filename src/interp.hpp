@@ -55,42 +55,6 @@ class Axis {
   bool uniform_ = false;
 };
 
-// Node slopes of the monotone (Fritsch-Butland / PCHIP) cubic, lane-generic, with the partial
-// derivatives of the slope with respect to each secant (needed for dg/dchi).
-template <class V>
-struct Slope {
-  V d, dd_da, dd_db;
-};
-// Interior node between secants da (width ha) and db (width hb): the weighted harmonic mean
-// d = (w1 + w2) da db / (w1 db + w2 da), zero where the secants differ in sign (a local extremum
-// or a flat stretch: zero keeps the curve inside the data range).
-template <class V>
-GP_LANE Slope<V> interior_slope(V ha, V hb, V da, V db) {
-  const V w1 = 2 * hb + ha, w2 = hb + 2 * ha;
-  const auto ok = da * db > 0.0;
-  const V zero = da - da;
-  const V inv = 1.0 / select(ok, w1 * db + w2 * da, zero + 1.0);  // no 0/0 where the slope is 0
-  const V wsum_inv2 = (w1 + w2) * inv * inv;
-  return {select(ok, (w1 + w2) * da * db * inv, zero), select(ok, wsum_inv2 * w1 * db * db, zero),
-          select(ok, wsum_inv2 * w2 * da * da, zero)};
-}
-// One-sided three-point end slope at the node before secant d0 (h0), limited as in PCHIP.
-template <class V>
-GP_LANE Slope<V> end_slope(V h0, V h1, V d0, V d1) {
-  const V inv = 1.0 / (h0 + h1);
-  const V d = ((2 * h0 + h1) * d0 - h0 * d1) * inv;
-  const V zero = d0 - d0, three = zero + 3.0;
-  const auto flat = d * d0 <= 0.0;
-  const V ad = select(d < 0.0, -d, d), ad0 = select(d0 < 0.0, -d0, d0);
-  const auto limit = (d0 * d1 <= 0.0) & (ad > 3 * ad0);
-  return {select(flat, zero, select(limit, 3 * d0, d)), select(flat, zero, select(limit, three, (2 * h0 + h1) * inv)),
-          select(flat, zero, select(limit, zero, -h0 * inv))};
-}
-
-struct Eval {
-  double g, dg_dchi, dg_dlst;
-};
-
 // Everything a lookup reads, as flat arrays of records: the kernels below load a record per
 // point with contiguous reads and never branch on the table's layout.
 struct AxisView {
