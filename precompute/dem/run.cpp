@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -74,12 +75,29 @@ std::string hash_text(std::uint64_t h) {
 
 std::string case_hash_text(const Case& c) { return hash_text(case_hash(c)); }
 
+namespace {
+std::uint64_t final_state_hash(const std::vector<Body>& bodies) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto add = [&](double x) {
+    unsigned char b[sizeof x];
+    std::memcpy(b, &x, sizeof x);
+    for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+  };
+  for (const Body& b : bodies) {
+    for (int k = 0; k < 3; ++k) add(b.x[k]), add(b.v[k]), add(b.L[k]);
+    for (double c : b.q.coeffs()) add(c);
+  }
+  return h;
+}
+}  // namespace
+
 void write_result(const Case& c, const RunResult& r, const std::string& path) {
   using json = nlohmann::ordered_json;
   json o;
   // v2: the case hash, and the liquid's "liquid" and "groups" objects.
   // v3: resolved_inputs and code_version; the hash is of the resolved inputs.
-  o["format"] = "grainpack-dem-result v3";
+  // v4: run.final_state_hash (readers of v2-v3 files find it absent).
+  o["format"] = "grainpack-dem-result v4";
   o["case_hash"] = case_hash_text(c);
   o["code_version"] = GRAINPACK_GIT_DESCRIBE;
   o["status"] = r.status;
@@ -113,7 +131,8 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
               {"max_overlap_fraction", r.max_overlap_frac}, {"max_unbalanced_force_over_weight", r.max_unbalanced},
               {"mean_unbalanced_force_over_weight", r.mean_unbalanced}, {"awake_at_stop", r.awake_at_stop}, {"wakeups", r.wakeups},
               {"list_builds", r.list_builds}, {"overlapping_sphere_pairs_evaluated", r.contact_evals}, {"resumed", r.resumed},
-              {"threaded_steps", r.threaded_steps}};  // since the last resume
+              {"threaded_steps", r.threaded_steps},  // since the last resume
+              {"final_state_hash", hash_text(r.final_state_hash)}};
   if (c.free_flight_steps > 1) {
     o["run"]["free_flight_steps"] = c.free_flight_steps;
     o["run"]["flights"] = r.flights;  // grain flights, since the last resume
@@ -378,6 +397,7 @@ RunResult run_case(const Case& c, bool quiet) {
   r.contact_evals = sys.stats().contact_evals;
   r.bed_height = zmax;
   r.awake_at_stop = sys.n_awake();
+  r.final_state_hash = final_state_hash(sys.bodies());
   if (c.vtk) write_vtk(sys, c.output_prefix);
   // The final state, for measuring other regions later (gp_dem measure CASE PREFIX.final.ckpt).
   sys.set_wall_time(r.wall_time);

@@ -29,6 +29,9 @@ struct RunResult {
   double bed_height = 0;
   int awake_at_stop = 0;  // grains still moving when the run stopped (stop_scope = omega, time limit)
   bool resumed = false;
+  // FNV-1a over every body's position, velocity, angular momentum and orientation (the bytes of
+  // the doubles) at the end: two runs ended in the same state bit for bit when it agrees.
+  std::uint64_t final_state_hash = 0;
 };
 
 class System;

@@ -156,3 +156,10 @@ add_test(NAME regression.cli_lookup_full_precision
   COMMAND grainpack_cli lookup --family dendritic --chi 0.5142501686336539 --st 10 --digits 17)
 set_tests_properties(regression.cli_lookup_full_precision PROPERTIES LABELS regression
   PASS_REGULAR_EXPRESSION "^g=0\\.38277975182175261 ")
+# The DEM's reference trajectories: short cases (spheres, dendrites, globular grains; walled and
+# periodic; glycerol, water, air and the paper's dry model; sleeping on and off; multirate flight;
+# inertia_scale 10; one and two threads) must end in the recorded state bit for bit.
+add_test(NAME regression.dem_reference_trajectories
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem_reference/check.py $<TARGET_FILE:gp_dem>
+          ${CMAKE_CURRENT_BINARY_DIR}/dem_reference)
+set_tests_properties(regression.dem_reference_trajectories PROPERTIES LABELS "regression;dem" TIMEOUT 300)
