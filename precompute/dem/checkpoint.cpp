@@ -135,7 +135,7 @@ void System::load(const std::string& path) {
     for (auto& sp : springs_) {
       get(s, pos, sp.key, path);
       for (int k = 0; k < 3; ++k) get(s, pos, sp.xi[k], path);
-      sp.zeta = damping_ratio_;
+      sp.zeta = grain_contact_.damping.dry_ratio;
       if (!v1) get(s, pos, sp.zeta, path);
     }
   }

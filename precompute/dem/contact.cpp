@@ -10,94 +10,41 @@
 #include <limits>
 #include <type_traits>
 
-#include "lubrication.hpp"
 
 namespace grainpack::dem {
 namespace {
 
-// Tangential spring-dashpot capped by Coulomb's mu f_n (Cundall & Strack, Geotechnique 29, 47
-// (1979)). xi: the stored displacement, already in the tangent plane; vt: the partner's
-// tangential velocity relative to this grain. Returns the force on this grain and leaves in xi
-// the displacement to store (advanced by vt dt unless only evaluating).
-// sliding: set where the force is capped (its dashpot then does not act).
-Eigen::Vector3d coulomb_spring(Eigen::Vector3d& xi, const Eigen::Vector3d& vt, double kt, double gt, double mu,
-                               double f_n, double dt, bool advance, bool& sliding) {
-  if (advance) xi += vt * dt;
-  Eigen::Vector3d ft = kt * xi + gt * vt;
-  const double cap = mu * std::max(0.0, f_n), ftn = ft.norm();
-  sliding = ftn > cap;
-  if (sliding) {  // sliding: the spring holds just the Coulomb force
-    ft *= ftn > 0 ? cap / ftn : 0.0;
-    xi = (ft - gt * vt) / kt;
-  }
-  return ft;
-}
-
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-
-// The damping matrix, on a grain's own (v, omega), of a contact at lever arm `arm` and normal n:
-// gn along n and gt across it (0 where the spring slides), on the contact point's velocity
-// v + omega x arm = J (v, omega), J = [1, -[arm]x]: C += gn j j^T + gt (J^T J - j j^T), j = J^T n.
-// Only the lower triangle is kept (C is symmetric; the solve reads no more).
-template <class Lower>  // Matrix6d or Lower6
-void add_contact_damping(Lower& C, const Vector3d& arm, const Vector3d& n, double gn, double gt) {
-  double j[6];
-  const Vector3d an = arm.cross(n);
-  for (int r = 0; r < 3; ++r) j[r] = n[r], j[r + 3] = an[r];
-  const double g = gn - gt;
-  for (int c = 0; c < 6; ++c)
-    for (int r = c; r < 6; ++r) C(r, c) += g * j[r] * j[c];
-  if (gt > 0) {  // gt J^T J = gt [[1, -S], [S, |arm|^2 1 - arm arm^T]], S = [arm]x
-    const double a2 = arm.squaredNorm();
-    for (int c = 0; c < 3; ++c) {
-      C(c, c) += gt;
-      for (int r = c; r < 3; ++r) C(r + 3, c + 3) += gt * ((r == c ? a2 : 0.0) - arm[r] * arm[c]);
-    }
-    // S's lower-left block: rows omega, columns v.
-    C(3, 1) -= gt * arm.z(), C(3, 2) += gt * arm.y();
-    C(4, 0) += gt * arm.z(), C(4, 2) -= gt * arm.x();
-    C(5, 0) -= gt * arm.y(), C(5, 1) += gt * arm.x();
-  }
-}
+using contact::add_contact_damping;
+using contact::ContactForce;
+using contact::ContactModel;
 
 }  // namespace
 
-
+// The touching sphere pairs of candidate k of grain a, into `touching` (their list entries, up
+// to kMaxPairContacts; the count returned may exceed it). At a flight boundary it also marks the
+// pair near (some sphere pair within the flight's reach) or far until the next boundary.
 template <bool kAll>
-[[gnu::always_inline]] inline void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts,
-                                                     PairDamp* damp) {
+[[gnu::always_inline]] inline int System::touching_sphere_pairs(std::size_t a, std::size_t k, int* touching) {
   const NeighbourList& nl = lists_[a];
   const std::size_t b = static_cast<std::size_t>(nl.b[k]);
   const Vector3d& sh = nl.shift[k];  // b's image nearest a (zero with walls)
-  // Sphere centres from the grains' poses at the step's start, computed where a listed pair needs
-  // them: the same numbers update_world stores (x + R p), without writing every listed sphere of
-  // every grain each step and reading it back, often from the other core's cache. A point
-  // grain's one centre is its stored position; move_every_sphere (a test's switch) reads the
-  // stored centres too.
-  const bool stored = point_grain_ || move_every_sphere_;
-  const Matrix3d& Ra = rot_[a];
-  const Matrix3d& Rb = rot_[b];
-  const Vector3d& xa = bodies_[a].x;
-  const Vector3d& xb_pose = bodies_[b].x;
-  auto pa = [&](int i) -> Vector3d { return stored ? world_[a][i] : Vector3d(xa + Ra * tmpl_.spheres[i].pos); };
-  auto pb = [&](int j) -> Vector3d { return stored ? world_[b][j] : Vector3d(xb_pose + Rb * tmpl_.spheres[j].pos); };
-  out.touch = false;
-  // The sphere pairs of this grain pair that touch now. Two grains meeting on a face touch
-  // through many pairs at once: the pair's dashpots share one critical damping (each gets
-  // 1/sqrt(n) of its own), else the contact is n-fold overdamped and the explicit step
-  // oscillates (the stiffness grows only as n, the damping rate as n^(3/2)).
-  int touching[kMaxPairContacts];
   int n_touch = 0;
   // Between flight boundaries a pair found far at the last one cannot touch: nothing to test.
-  if (!kAll && nl.ref[k].far_until > stats_.steps) return;
+  if (!kAll && nl.ref[k].far_until > stats_.steps) return 0;
   // Sphere pair e within `grow` of touching (grow 0: touching; coincident centres are no contact).
   auto within = [&](int e, double grow) {
     const auto [i, j] = nl.ij[e];
-    const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius + grow, d2 = (pb(j) + sh - pa(i)).squaredNorm();
+    const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius + grow,
+                 d2 = (sphere_centre(b, j) + sh - sphere_centre(a, i)).squaredNorm();
     return d2 < rr * rr && d2 != 0;
   };
   auto overlaps = [&](int e) { return within(e, 0.0); };
+  auto add = [&](int e) {
+    if (n_touch < kMaxPairContacts) touching[n_touch] = e;
+    ++n_touch;
+  };
   // A flight boundary: also whether any sphere pair is within the reach of the coming flight.
   // (The scan is compiled twice: the test in the loop costs the hot ordinary step ~10 %.)
   const bool classify = !kAll && classify_;
@@ -106,35 +53,30 @@ template <bool kAll>
     for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
       if constexpr (decltype(at_boundary)::value)
         if (!near) near = within(e, flight_reach_);
-      if (overlaps(e)) {
-        if (n_touch < kMaxPairContacts) touching[n_touch] = e;
-        ++n_touch;
-      }
+      if (overlaps(e)) add(e);
     }
   };
   if (classify) {
     scan(std::true_type{});
-  } else if (stored) {
+  } else if (spheres_stored()) {
     scan(std::false_type{});
   } else {
     // The hot ordinary step: each listed pair is first tested in a's body frame, where a's
     // sphere sits at its template position and b's needs one rotation instead of two. The two
     // frames round differently, by ~1e-16 m on centres within metres of the origin, so the test
     // keeps a relative slack of 1e-9 on the squared distance (~1e-16 m of a 4e-4 m sphere pair
-    // is 1e-12) and the world-frame test above decides: the touching set, its order and so the
+    // is 1e-12) and the world-frame test decides: the touching set, its order and so the
     // trajectory are those of the world-frame scan bit for bit.
-    const Matrix3d Rab = Ra.transpose() * Rb;
-    const Vector3d c = Ra.transpose() * (xb_pose + sh - xa);
+    const Matrix3d& Ra = rot_[a];
+    const Matrix3d Rab = Ra.transpose() * rot_[b];
+    const Vector3d c = Ra.transpose() * (bodies_[b].x + sh - bodies_[a].x);
     for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
       const auto [i, j] = nl.ij[e];
       const Sphere& si = tmpl_.spheres[i];
       const Sphere& sj = tmpl_.spheres[j];
       const double rr = si.radius + sj.radius;
       const double d2 = (c + Rab * sj.pos - si.pos).squaredNorm();
-      if (d2 < rr * rr * (1 + 1e-9) && overlaps(e)) {
-        if (n_touch < kMaxPairContacts) touching[n_touch] = e;
-        ++n_touch;
-      }
+      if (d2 < rr * rr * (1 + 1e-9) && overlaps(e)) add(e);
     }
   }
   if (near) {
@@ -143,7 +85,93 @@ template <bool kAll>
   } else if (classify && skip_far_pairs_ && !point_grain_) {
     lists_[a].ref[k].far_until = stats_.steps + flight_steps_;  // only a's thread writes a's list
   }
+  return n_touch;
+}
+
+// One touching sphere pair e of candidate k of grain a: its forces added to `out` (on a, and the
+// torques on both), its dashpots to `damp`, its record to a's springs.
+template <bool kAll>
+[[gnu::always_inline]] inline void System::sphere_pair_contact(std::size_t a, std::size_t k, int e, double share, PairForce& out,
+                                                              PairDamp* damp, double& max_overlap, std::int64_t& n_contacts) {
+  const NeighbourList& nl = lists_[a];
+  const std::size_t b = static_cast<std::size_t>(nl.b[k]);
+  const Vector3d& sh = nl.shift[k];
+  const Body& A = bodies_[a];
+  const Body& B = bodies_[b];
+  const Vector3d wa = omega_[a];
+  const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
+  const Vector3d xb = B.x + sh;
+  const auto [i, j] = nl.ij[e];
+  const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
+  const Vector3d ca_i = sphere_centre(a, i);
+  const Vector3d d = sphere_centre(b, j) + sh - ca_i;
+  const double dist = d.norm(), delta = ri + rj - dist;
+  const Vector3d n = d / dist;
+  const Vector3d arm_a = (ca_i - A.x) + n * (ri - 0.5 * delta);
+  const Vector3d cp = A.x + arm_a;
+  const Vector3d va = A.v + wa.cross(arm_a), vb = B.v + wb.cross(cp - xb);
+  const double vn = (vb - va).dot(n);  // > 0: separating
+  // The mass this contact moves: translation and rotation of both grains (a sleeper's none).
+  const Vector3d ca = arm_a.cross(n), cb = (cp - xb).cross(n);
+  const Matrix3d& Ia = inv_inertia_world_[a];
+  double inv_m = 1.0 / m_trans_ + ca.dot(Ia * ca);
+  if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(inv_inertia_world_[b] * cb);
+  // Contact memory: both grains of a pair read the same stored record; the lower index (or the
+  // awake one of the two) stores the update.
+  const bool a_lo = a < b;
+  std::uint64_t key = 0;
+  const Spring* stored = nullptr;
+  if (memory_) {
+    key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
+    stored = find_spring(key);
+  }
+  Vector3d xi = Vector3d::Zero(), vt = Vector3d::Zero();
+  if (grain_contact_.frictional()) {
+    if (stored) xi = a_lo ? stored->xi : Vector3d(-stored->xi);
+    xi = contact::in_tangent_plane(xi, n);
+    const Vector3d vrel = vb - va;
+    vt = vrel - vrel.dot(n) * n;  // on a: dragged along by b
+  }
+  const ContactForce c = grain_contact_.evaluate(delta, vn, inv_m, share, stored ? &stored->zeta : nullptr, xi, vt, !kAll);
+  const double f = c.f_n;
+  const Vector3d arm_b = cp - xb;
+  out.f -= f * n;
+  out.t_a -= arm_a.cross(f * n);
+  out.t_b += arm_b.cross(f * n);
+  if (grain_contact_.frictional()) {
+    out.f += c.f_t;
+    out.t_a += arm_a.cross(c.f_t);
+    out.t_b -= arm_b.cross(c.f_t);
+  }
+  if (damp) {
+    const double gt = ContactModel::acting_tangential_dashpot(c);
+    add_contact_damping(damp->a, arm_a, n, c.dashpot, gt);
+    if (!B.asleep) add_contact_damping(damp->b, arm_b, n, c.dashpot, gt);
+  }
+  if (grain_contact_.rolling.on()) {
+    const Vector3d tr = grain_contact_.rolling.torque(wa - wb, ri * rj / (ri + rj), std::max(0.0, f));
+    out.t_a += tr;
+    out.t_b -= tr;
+  }
+  if (memory_ && !kAll && (a_lo || B.asleep || flying_[b])) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), c.damping_ratio});
+  max_overlap = std::max(max_overlap, delta / std::min(ri, rj));
+  ++n_contacts;
+  // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
+  if (!kAll && B.asleep && (grain_contact_.frictional() ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
+    std::atomic_ref<std::uint8_t>(wake_flag_[b]).store(1, std::memory_order_relaxed);
+}
+
+template <bool kAll>
+[[gnu::always_inline]] inline void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts,
+                                                     PairDamp* damp) {
+  out.touch = false;
+  // The sphere pairs of this grain pair that touch now; they share one critical damping
+  // (contact/normal.hpp).
+  int touching[kMaxPairContacts];
+  const int n_touch = touching_sphere_pairs<kAll>(a, k, touching);
   if (n_touch == 0) return;
+  const NeighbourList& nl = lists_[a];
+  const std::size_t b = static_cast<std::size_t>(nl.b[k]);
   // A pair skipped through the flight that just ended touches already: the reach bound failed.
   if (!kAll && nl.ref[k].far_until == stats_.steps && stats_.steps > 0)
     std::atomic_ref<std::int64_t>(stats_.far_pairs_found_touching).fetch_add(1, std::memory_order_relaxed);
@@ -157,81 +185,18 @@ template <bool kAll>
     damp->a.setZero();
     damp->b.setZero();
   }
-  const Body& A = bodies_[a];
-  const Body& B = bodies_[b];
-  const Vector3d wa = omega_[a];
-  const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
-  const Vector3d xb = B.x + sh;
   const double share = 1.0 / std::sqrt(static_cast<double>(n_touch));
-  auto contact = [&](int e) {
+  if (n_touch <= kMaxPairContacts) {
+    for (int q = 0; q < n_touch; ++q) sphere_pair_contact<kAll>(a, k, touching[q], share, out, damp, max_ovl, n_contacts);
+    return;
+  }
+  // More touching pairs than the buffer holds: test them again.
+  const Vector3d& sh = nl.shift[k];
+  for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
     const auto [i, j] = nl.ij[e];
-    const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
-    const Vector3d ca_i = pa(i);
-    const Vector3d d = pb(j) + sh - ca_i;
-    const double dist = d.norm(), delta = ri + rj - dist;
-    const Vector3d n = d / dist;
-    const Vector3d arm_a = (ca_i - A.x) + n * (ri - 0.5 * delta);
-    const Vector3d cp = A.x + arm_a;
-    const Vector3d va = A.v + wa.cross(arm_a), vb = B.v + wb.cross(cp - xb);
-    const double vn = (vb - va).dot(n);  // > 0: separating
-    // Dashpot for the mass this contact actually moves (translation and rotation of both
-    // grains): restitution holds at every contact, and the explicit step stays stable at tip
-    // contacts that see a small fraction of the grain mass.
-    const Vector3d ca = arm_a.cross(n), cb = (cp - xb).cross(n);
-    const Matrix3d& Ia = inv_inertia_world_[a];
-    double inv_m = 1.0 / m_trans_ + ca.dot(Ia * ca);
-    if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(inv_inertia_world_[b] * cb);
-    // Contact memory: both grains of a pair read the same stored record; the lower index
-    // (or the awake one of the two) stores the update.
-    const bool a_lo = a < b;
-    std::uint64_t key = 0;
-    const Spring* stored = nullptr;
-    if (memory_) {
-      key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
-      stored = find_spring(key);
-    }
-    const double zeta = contact_damping_ratio(stored, vn);
-    const double gn = share * zeta * 2.0 * std::sqrt(kn_ / inv_m);  // dashpot, N s/m
-    const double f_kv = kn_ * delta - gn * vn;
-    const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
-    const Vector3d arm_b = cp - xb;
-    out.f -= f * n;
-    out.t_a -= arm_a.cross(f * n);
-    out.t_b += arm_b.cross(f * n);
-    Vector3d xi = Vector3d::Zero();
-    bool sliding = true;
-    if (case_.friction > 0) {
-      if (stored) xi = a_lo ? stored->xi : Vector3d(-stored->xi);
-      xi -= xi.dot(n) * n;  // keep it in the current tangent plane
-      const Vector3d vrel = vb - va, vt = vrel - vrel.dot(n) * n;
-      // On a: dragged along by b.
-      const Vector3d ft = coulomb_spring(xi, vt, kt_, 0.5 * gn, case_.friction, f, dt_, !kAll, sliding);
-      out.f += ft;
-      out.t_a += arm_a.cross(ft);
-      out.t_b -= arm_b.cross(ft);
-    }
-    if (damp) {
-      const double gt = sliding ? 0.0 : 0.5 * gn;
-      add_contact_damping(damp->a, arm_a, n, gn, gt);
-      if (!B.asleep) add_contact_damping(damp->b, arm_b, n, gn, gt);
-    }
-    if (case_.rolling_friction > 0) {
-      const Vector3d tr = rolling_torque(wa - wb, ri * rj / (ri + rj), std::max(0.0, f));
-      out.t_a += tr;
-      out.t_b -= tr;
-    }
-    if (memory_ && !kAll && (a_lo || B.asleep || flying_[b])) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), zeta});
-    max_ovl = std::max(max_ovl, delta / std::min(ri, rj));
-    ++n_contacts;
-    // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
-    if (!kAll && B.asleep && (case_.friction > 0 ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
-      std::atomic_ref<std::uint8_t>(wake_flag_[b]).store(1, std::memory_order_relaxed);
-  };
-  if (n_touch <= kMaxPairContacts)
-    for (int q = 0; q < n_touch; ++q) contact(touching[q]);
-  else  // more touching pairs than the buffer holds: test them again
-    for (int e = nl.start[k]; e < nl.start[k + 1]; ++e)
-      if (overlaps(e)) contact(e);
+    const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (sphere_centre(b, j) + sh - sphere_centre(a, i)).squaredNorm();
+    if (d2 < rr * rr && d2 != 0) sphere_pair_contact<kAll>(a, k, e, share, out, damp, max_ovl, n_contacts);
+  }
 }
 
 template <bool kAll>
@@ -346,102 +311,106 @@ void System::build_reverse_index() {
   reverse_version_ = candidates_version_;
 }
 
-template <bool kAll>
-void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, Matrix6d* damp) {
+namespace {
+// Unit normals of the walls x = 0, x = Lx, y = 0, y = Ly and the floor, pointing into the box.
+const Vector3d kWallNormals[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
+}  // namespace
+
+// The contact spheres of grain a that touch a wall, and how many touch each wall (a wall's share
+// of the critical damping, as between grains, needs their count).
+void System::wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits, int n_wall[5]) const {
   const Body& A = bodies_[a];
-  const Vector3d wa = omega_[a];
-  const double Rb = tmpl_.bounding_radius;
-  // Semirigid walls x = 0, Lx, y = 0, Ly and the floor z = 0, on the contact spheres; a stiff
-  // penalty on the centre keeps it inside (the paper's walls let grains protrude, not escape).
+  const Matrix3d& R = rot_[a];
   const auto& L = case_.domain_m;
   // Periodic laterally: the floor is the only wall (its x, y gaps are infinite).
   const double inf = std::numeric_limits<double>::infinity();
-  const bool side_wall = near_side_wall(A.x, Rb);
-  if (A.x.z() < Rb || side_wall) {
-    static const Vector3d normals[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
-                                        Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
-    const Matrix3d& R = rot_[a];
-    // Only the floor within reach (periodic, or far from the side walls): a sphere's height alone
-    // decides, and only those within reach of it are moved.
-    const bool floor_only = !side_wall;
-    // The touching spheres first: each wall's share of the critical damping, as between grains
-    // (above), needs their count.
-    struct Hit {
-      int k, w;
-      double delta;
-      Vector3d p;
-    };
-    thread_local std::vector<Hit> hits;
-    hits.clear();
-    int n_wall[5] = {0, 0, 0, 0, 0};
-    for (const auto& cl : tmpl_.clusters) {
-      if (floor_only) {
-        if (A.x.z() + R.row(2).dot(cl.centre) > cl.radius) continue;
-      } else {
-        const Vector3d cc = A.x + R * cl.centre;
-        if (cc.z() > cl.radius && cc.x() > cl.radius && cc.x() < L[0] - cl.radius && cc.y() > cl.radius && cc.y() < L[1] - cl.radius)
-          continue;
-      }
-      for (int k = cl.begin; k < cl.end; ++k) {
-        const double r = tmpl_.spheres[k].radius;
-        // A cheap bound on the height; the overlap itself from the sphere's position, below.
-        if (floor_only && A.x.z() + R.row(2).dot(tmpl_.spheres[k].pos) > r * (1 + 1e-9)) continue;
-        const Vector3d p = A.x + R * tmpl_.spheres[k].pos;
-        const double gaps[5] = {periodic_ ? inf : p.x(), periodic_ ? inf : L[0] - p.x(), periodic_ ? inf : p.y(),
-                                periodic_ ? inf : L[1] - p.y(), p.z()};
-        for (int w = 0; w < 5; ++w)
-          if (r - gaps[w] > 0) {
-            hits.push_back({k, w, r - gaps[w], p});
-            ++n_wall[w];
-          }
-      }
+  // Only the floor within reach (periodic, or far from the side walls): a sphere's height alone
+  // decides, and only those within reach of it are moved.
+  const bool floor_only = !side_wall;
+  hits.clear();
+  for (const auto& cl : tmpl_.clusters) {
+    if (floor_only) {
+      if (A.x.z() + R.row(2).dot(cl.centre) > cl.radius) continue;
+    } else {
+      const Vector3d cc = A.x + R * cl.centre;
+      if (cc.z() > cl.radius && cc.x() > cl.radius && cc.x() < L[0] - cl.radius && cc.y() > cl.radius && cc.y() < L[1] - cl.radius)
+        continue;
     }
-    for (const Hit& h : hits) {
-      const int k = h.k, w = h.w;
-      const double r = tmpl_.spheres[k].radius, delta = h.delta;
-      const double share = 1.0 / std::sqrt(static_cast<double>(n_wall[w]));
-      const Vector3d arm = h.p - normals[w] * (r - 0.5 * delta) - A.x;
-      const Vector3d vc = A.v + wa.cross(arm);
-      const double vn = vc.dot(normals[w]);  // > 0: leaving the wall
-      const Vector3d cw = arm.cross(normals[w]);
-      const double inv_m = 1.0 / m_trans_ + cw.dot(inv_inertia_world_[a] * cw);
-      std::uint64_t key = 0;
-      const Spring* stored = nullptr;
-      if (memory_) {
-        key = spring_key(a, kWallBase + w, k, 0);
-        stored = find_spring(key);
-      }
-      const double zeta = contact_damping_ratio(stored, vn);
-      const double gn = share * zeta * 2.0 * std::sqrt(kw_ / inv_m);  // dashpot, N s/m
-      const double f_kv = kw_ * delta - gn * vn;
-      const double f = case_.dashpot_tension ? f_kv : std::max(0.0, f_kv);
-      F += f * normals[w];
-      T += arm.cross(f * normals[w]);
-      Vector3d xi = Vector3d::Zero();
-      bool sliding = true;
-      if (case_.wall_friction > 0) {
-        // As between grains, the wall standing still: the grain's contact point slides.
-        const Vector3d& nw = normals[w];
-        if (stored) xi = stored->xi - stored->xi.dot(nw) * nw;
-        const Vector3d vt = -(vc - vn * nw);  // the wall relative to the grain
-        const double ktw = case_.tangential_stiffness_ratio * kw_;
-        const Vector3d ft = coulomb_spring(xi, vt, ktw, 0.5 * gn, case_.wall_friction, f, dt_, !kAll, sliding);
-        F += ft;
-        T += arm.cross(ft);
-      }
-      if (damp) add_contact_damping(*damp, arm, normals[w], gn, sliding ? 0.0 : 0.5 * gn);
-      if (case_.rolling_friction > 0) T += rolling_torque(wa, r, std::max(0.0, f));
-      if (memory_ && !kAll) springs_out_[a].push_back({key, xi, zeta});
-      max_ovl = std::max(max_ovl, delta / r);
+    for (int k = cl.begin; k < cl.end; ++k) {
+      const double r = tmpl_.spheres[k].radius;
+      // A cheap bound on the height; the overlap itself from the sphere's position, below.
+      if (floor_only && A.x.z() + R.row(2).dot(tmpl_.spheres[k].pos) > r * (1 + 1e-9)) continue;
+      const Vector3d p = A.x + R * tmpl_.spheres[k].pos;
+      const double gaps[5] = {periodic_ ? inf : p.x(), periodic_ ? inf : L[0] - p.x(), periodic_ ? inf : p.y(),
+                              periodic_ ? inf : L[1] - p.y(), p.z()};
+      for (int w = 0; w < 5; ++w)
+        if (r - gaps[w] > 0) {
+          hits.push_back({k, w, r - gaps[w], p});
+          ++n_wall[w];
+        }
     }
-    const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * m_trans_);
-    const double cg[5] = {periodic_ ? inf : A.x.x(), periodic_ ? inf : L[0] - A.x.x(), periodic_ ? inf : A.x.y(),
-                          periodic_ ? inf : L[1] - A.x.y(), A.x.z()};
-    static const Vector3d cn[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3d(0, 1, 0),
-                                   Vector3d(0, -1, 0), Vector3d(0, 0, 1)};
-    for (int w = 0; w < 5; ++w)
-      if (cg[w] < 0) F += std::max(0.0, -kc * cg[w] - gc * A.v.dot(cn[w])) * cn[w];
   }
+}
+
+// One contact sphere of grain a on a wall: its force and torque added to F, T, its dashpots to
+// damp, its record to a's springs.
+template <bool kAll>
+void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector3d& F, Vector3d& T, double& max_ovl, Matrix6d* damp) {
+  const Body& A = bodies_[a];
+  const Vector3d wa = omega_[a];
+  const int k = h.k, w = h.w;
+  const Vector3d& nw = kWallNormals[w];
+  const double r = tmpl_.spheres[k].radius, delta = h.delta;
+  const double share = 1.0 / std::sqrt(static_cast<double>(n_on_wall));
+  const Vector3d arm = h.p - nw * (r - 0.5 * delta) - A.x;
+  const Vector3d vc = A.v + wa.cross(arm);
+  const double vn = vc.dot(nw);  // > 0: leaving the wall
+  const Vector3d cw = arm.cross(nw);
+  const double inv_m = 1.0 / m_trans_ + cw.dot(inv_inertia_world_[a] * cw);
+  std::uint64_t key = 0;
+  const Spring* stored = nullptr;
+  if (memory_) {
+    key = spring_key(a, kWallBase + w, k, 0);
+    stored = find_spring(key);
+  }
+  Vector3d xi = Vector3d::Zero(), vt = Vector3d::Zero();
+  if (wall_contact_.frictional()) {
+    // As between grains, the wall standing still: the grain's contact point slides.
+    if (stored) xi = contact::in_tangent_plane(stored->xi, nw);
+    vt = -(vc - vn * nw);  // the wall relative to the grain
+  }
+  const ContactForce c = wall_contact_.evaluate(delta, vn, inv_m, share, stored ? &stored->zeta : nullptr, xi, vt, !kAll);
+  const double f = c.f_n;
+  F += f * nw;
+  T += arm.cross(f * nw);
+  if (wall_contact_.frictional()) {
+    F += c.f_t;
+    T += arm.cross(c.f_t);
+  }
+  if (damp) add_contact_damping(*damp, arm, nw, c.dashpot, ContactModel::acting_tangential_dashpot(c));
+  if (wall_contact_.rolling.on()) T += wall_contact_.rolling.torque(wa, r, std::max(0.0, f));
+  if (memory_ && !kAll) springs_out_[a].push_back({key, xi, c.damping_ratio});
+  max_ovl = std::max(max_ovl, delta / r);
+}
+
+// Semirigid walls x = 0, Lx, y = 0, Ly and the floor z = 0, on the contact spheres; a stiff
+// penalty on the centre keeps it inside (the paper's walls let grains protrude, not escape).
+template <bool kAll>
+void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, Matrix6d* damp) {
+  const Body& A = bodies_[a];
+  const bool side_wall = near_side_wall(A.x, tmpl_.bounding_radius);
+  if (!(A.x.z() < tmpl_.bounding_radius || side_wall)) return;
+  thread_local std::vector<WallHit> hits;
+  int n_wall[5] = {0, 0, 0, 0, 0};
+  wall_hits(a, side_wall, hits, n_wall);
+  for (const WallHit& h : hits) wall_contact<kAll>(a, h, n_wall[h.w], F, T, max_ovl, damp);
+  const auto& L = case_.domain_m;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * m_trans_);
+  const double cg[5] = {periodic_ ? inf : A.x.x(), periodic_ ? inf : L[0] - A.x.x(), periodic_ ? inf : A.x.y(),
+                        periodic_ ? inf : L[1] - A.x.y(), A.x.z()};
+  for (int w = 0; w < 5; ++w)
+    if (cg[w] < 0) F += std::max(0.0, -kc * cg[w] - gc * A.v.dot(kWallNormals[w])) * kWallNormals[w];
 }
 
 template void System::forces_on<true>(std::size_t, Vector3d&, Vector3d&, double&, std::int64_t&, Matrix6d*);
@@ -471,28 +440,6 @@ void System::index_springs() {
   }
 }
 
-
-double System::contact_damping_ratio(const Spring* stored, double vn) const {
-  if (!lubrication_) return damping_ratio_;
-  return stored ? stored->zeta : impact_damping_ratio(-vn);  // set once, at the impact
-}
-
-double System::impact_damping_ratio(double vn_approach) const {
-  const double st = impact_stokes(liquid_.rho_s, liquid_.rho_f, liquid_.added_mass_coefficient, liquid_.d,
-                                  std::max(0.0, vn_approach), liquid_.mu);
-  return damping_ratio_for_restitution(wet_restitution(case_.restitution, st));
-}
-
-
-Vector3d System::rolling_torque(const Vector3d& w_rel, double r_eff, double f_n) const {
-  // Constant resisting torque mu_r r_eff f_n against the relative rolling (Ai et al., Powder
-  // Technol. 206, 269 (2011), model A), made viscous below the rate it would stop within ten
-  // steps, so that it never reverses the rotation it resists.
-  const double m_r = case_.rolling_friction * r_eff * f_n, w = w_rel.norm();
-  if (m_r <= 0 || w == 0) return Vector3d::Zero();
-  const double w_c = 10.0 * m_r * dt_ / inertia_.minCoeff();
-  return -m_r / std::max(w, w_c) * w_rel;
-}
 
 // The springs after a force pass: those written by it (touching pairs with an awake grain) and
 // those of pairs whose grains both sleep (no force pass saw them), sorted by key. Written in grain

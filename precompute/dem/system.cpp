@@ -19,14 +19,6 @@ constexpr double kPi = std::numbers::pi;
 
 }  // namespace
 
-double contact_time(double m_eff, double k) { return kPi * std::sqrt(m_eff / k); }
-
-double dashpot_for_restitution(double e, double m_eff, double k) {
-  if (e <= 0) return 2.0 * std::sqrt(k * m_eff);  // critical damping
-  const double le = std::log(e);
-  return -2.0 * le * std::sqrt(k * m_eff / (le * le + kPi * kPi));
-}
-
 System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tmpl)) {
   mass_ = case_.density_kg_m3 * tmpl_.volume;
   inertia_ = mass_ * tmpl_.inertia_per_mass;
@@ -51,9 +43,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   const double m_contact = 1.0 / (1.0 / m_trans_ + lever * lever / inertia_.minCoeff());
   kn_ = case_.kn_n_m;
   kw_ = case_.wall_stiffness_ratio * kn_;
-  // Damping ratio of the restitution (1 at e = 0); each contact's dashpot is then set from the
-  // mass that contact moves (forces_on), so e holds at every contact.
-  damping_ratio_ = 0.5 * dashpot_for_restitution(case_.restitution, 1.0, 1.0);
+  using contact::contact_time;
   const double tc = std::min({contact_time(0.5 * m_contact, kn_), contact_time(m_contact, kw_),
                               contact_time(m_trans_, 10.0 * kn_)});
   dt_ = case_.dt_s > 0 ? case_.dt_s : case_.dt_fraction * tc;
@@ -63,14 +53,11 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
     throw std::runtime_error("dt_s = " + std::to_string(case_.dt_s) + " s exceeds half the shortest contact time (" +
                              std::to_string(tc) + " s): lower dt_s (at most " + std::to_string(0.5 * tc) +
                              " s) or use dt_fraction");
-  kt_ = case_.tangential_stiffness_ratio * kn_;
   flight_steps_ = case_.free_flight_steps;
   implicit_ = case_.implicit_dashpot;
-  if (liquid_.on) {
-    drag_ = DragModel{drag_law_from(case_.drag_law), case_.hindered, liquid_.rho_f, liquid_.mu, liquid_.d};
-    lubrication_ = case_.lubrication == "legendre";
-  }
-  memory_ = case_.friction > 0 || case_.wall_friction > 0 || lubrication_;
+  if (liquid_.on) drag_ = DragModel{drag_law_from(case_.drag_law), case_.hindered, liquid_.rho_f, liquid_.mu, liquid_.d};
+  set_contact_laws();
+  memory_ = case_.friction > 0 || case_.wall_friction > 0 || grain_contact_.damping.wet;
   if (memory_ && (static_cast<std::uint64_t>(case_.n_grains) >= kWallBase || tmpl_.spheres.size() >= (1u << 12)))
     throw std::runtime_error("friction or lubrication: at most " + std::to_string(kWallBase - 1) +
                              " grains of 4095 contact spheres each (contact keys)");
@@ -88,6 +75,21 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
     cell_x_ = case_.domain_m[0] / nx;
     cell_y_ = case_.domain_m[1] / ny;
   }
+}
+
+// The contact laws between grains and on walls (contact/): the same damping, each its own
+// stiffness and friction. Each contact's dashpot is set from the mass that contact moves, so e
+// holds at every contact.
+void System::set_contact_laws() {
+  contact::ContactDamping damping(case_.restitution);
+  if (liquid_.on && case_.lubrication == "legendre") {
+    damping.wet = true;
+    damping.rho_s = liquid_.rho_s, damping.rho_f = liquid_.rho_f, damping.added_mass_coefficient = liquid_.added_mass_coefficient;
+    damping.d = liquid_.d, damping.mu = liquid_.mu;
+  }
+  const contact::RollingResistance rolling{case_.rolling_friction, dt_, inertia_.minCoeff()};
+  grain_contact_ = {kn_, case_.tangential_stiffness_ratio * kn_, case_.friction, case_.dashpot_tension, dt_, damping, rolling};
+  wall_contact_ = {kw_, case_.tangential_stiffness_ratio * kw_, case_.wall_friction, case_.dashpot_tension, dt_, damping, rolling};
 }
 
 void System::sphere_positions(std::size_t g, std::vector<Vector3d>& out) const {

@@ -14,29 +14,14 @@
 #include <vector>
 
 #include "case_file.hpp"
+#include "contact/implicit_damping.hpp"
+#include "contact/model.hpp"
 #include "collective.hpp"
 #include "drag.hpp"
 #include "grain.hpp"
 #include "liquid.hpp"
 
 namespace grainpack::dem {
-
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-// The lower triangle of a symmetric 6 x 6 matrix, packed by rows (21 numbers where Matrix6d holds
-// 36): the per-pair damping records are written and read back every step.
-struct Lower6 {
-  double v[21];
-  double& operator()(int r, int c) { return v[r * (r + 1) / 2 + c]; }
-  double operator()(int r, int c) const { return v[r * (r + 1) / 2 + c]; }
-  void setZero() {
-    for (double& x : v) x = 0;
-  }
-};
-// C's lower triangle += L.
-inline void add_lower(Matrix6d& C, const Lower6& L) {
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c <= r; ++c) C(r, c) += L(r, c);
-}
 
 // Threads' ranges of a grain order: split[t] to split[t + 1] for thread t (split[0] = 0,
 // split[T] = n), after they ran busy_s[t] seconds on them. Returned: the bounds moved half way
@@ -156,6 +141,7 @@ class System {
   void rebuild_grain_lists(bool all, double margin = 0);
   void refresh_lists(bool all, double margin = 0);
   void reset_derived();
+  void set_contact_laws();
   // The contact forces of one candidate pair, seen from grain a: the force on a, the torques on
   // a (about its centre) and on the partner (about its image's centre). touch: a sphere pair
   // touches.
@@ -172,6 +158,29 @@ class System {
   template <bool kAll>
   void pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts,
                   PairDamp* damp = nullptr);
+  // The touching sphere pairs of candidate k of grain a (contact.cpp), and one of them evaluated.
+  template <bool kAll>
+  int touching_sphere_pairs(std::size_t a, std::size_t k, int* touching);
+  template <bool kAll>
+  void sphere_pair_contact(std::size_t a, std::size_t k, int e, double share, PairForce& out, PairDamp* damp, double& max_overlap,
+                           std::int64_t& n_contacts);
+  // Spheres are tested at their stored centres (a point grain's, or move_every_sphere), else placed from the poses.
+  bool spheres_stored() const { return point_grain_ || move_every_sphere_; }
+  // Centre of contact sphere i of grain g: the same numbers update_world stores (x + R p), placed
+  // where a listed pair needs them rather than every listed sphere of every grain each step.
+  Eigen::Vector3d sphere_centre(std::size_t g, int i) const {
+    return spheres_stored() ? world_[g][i] : Eigen::Vector3d(bodies_[g].x + rot_[g] * tmpl_.spheres[i].pos);
+  }
+  // A contact sphere k touching wall w (0..4: x = 0, x = Lx, y = 0, y = Ly, floor) by delta at centre p.
+  struct WallHit {
+    int k, w;
+    double delta;
+    Eigen::Vector3d p;
+  };
+  void wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits, int n_wall[5]) const;
+  template <bool kAll>
+  void wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl,
+                    Matrix6d* damp);
   // damp: adds the walls' dashpots on a's own (v, omega) (implicit_dashpot).
   template <bool kAll>
   void wall_forces(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl, Matrix6d* damp = nullptr);
@@ -184,12 +193,6 @@ class System {
   template <bool kAll>
   void step_forces(std::vector<Eigen::Vector3d>& F, std::vector<Eigen::Vector3d>& T, double& max_ovl, std::int64_t& n_contacts);
   Eigen::Vector3d omega(const Body& b) const;
-  // Damping ratio of a contact that began at normal approach speed vn_approach (lubrication:
-  // the wet restitution of that impact; otherwise the case's restitution).
-  double impact_damping_ratio(double vn_approach) const;
-  // Rolling resistance torque on a grain at a contact of effective radius r_eff carrying normal
-  // force f_n, for relative angular velocity w_rel (its own minus the partner's).
-  Eigen::Vector3d rolling_torque(const Eigen::Vector3d& w_rel, double r_eff, double f_n) const;
   void liquid_step(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T);
   // implicit_dashpot: grain g's changes of velocity and of angular momentum over the step, from
   // the step's explicit force and torque (its dashpots at the step's start velocities) and the
@@ -210,7 +213,8 @@ class System {
 
   Case case_;
   GrainTemplate tmpl_;
-  double mass_ = 0, m_trans_ = 0, dt_ = 0, kn_ = 0, kw_ = 0, damping_ratio_ = 1;
+  double mass_ = 0, m_trans_ = 0, dt_ = 0, kn_ = 0, kw_ = 0;
+  contact::ContactModel grain_contact_, wall_contact_;  // the contact laws between grains, and on walls
   Eigen::Vector3d inertia_;  // principal moments, kg m^2
   bool isotropic_ = false;   // one moment of inertia (cubic symmetry): omega = L / I
   bool point_grain_ = false; // one sphere at the centre: orientation never matters
@@ -220,7 +224,6 @@ class System {
   DragModel drag_;
   SlabField slabs_;          // collective settling: voidage and liquid velocity by height
   std::vector<double> slab_z_, slab_vz_;  // scratch for slabs_
-  bool lubrication_ = false;
   // Per-contact memory (tangential spring, impact damping): friction, wall friction or lubrication.
   bool memory_ = false;
   std::vector<Body> bodies_;
@@ -344,11 +347,7 @@ class System {
   std::vector<std::uint32_t> spring_first_;
   void index_springs();
   std::vector<std::vector<Spring>> springs_out_;  // per grain: the springs it wrote this step
-  double kt_ = 0;                                 // tangential spring stiffness, N/m
   const Spring* find_spring(std::uint64_t key) const;
-  // The damping ratio of a touching pair: its stored impact value, or this step's impact (vn:
-  // normal speed, > 0 separating) when it first touches; the case's own without lubrication.
-  double contact_damping_ratio(const Spring* stored, double vn) const;
   void merge_springs();
   bool merge_springs_in_place();           // merge_springs' threaded path, where it applies
   std::vector<std::uint32_t> spring_count_;  // scratch: per grain, its records this step, then their offset
@@ -360,11 +359,6 @@ inline constexpr std::uint64_t kWallBase = (1u << 20) - 8;
 inline std::uint64_t spring_key(std::uint64_t lo, std::uint64_t hi, std::uint64_t s_lo, std::uint64_t s_hi) {
   return lo << 44 | hi << 24 | s_lo << 12 | s_hi;
 }
-
-// Contact duration of the linear spring-dashpot at mass m_eff and stiffness k (undamped half
-// period pi sqrt(m/k)), and the dashpot coefficient for restitution e (0: critical damping).
-double contact_time(double m_eff, double k);
-double dashpot_for_restitution(double e, double m_eff, double k);
 
 }  // namespace grainpack::dem
 
