@@ -322,8 +322,6 @@ void System::wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits
   const Body& A = bodies_[a];
   const Matrix3d& R = rot_[a];
   const auto& L = case_.domain_m;
-  // Periodic laterally: the floor is the only wall (its x, y gaps are infinite).
-  const double inf = std::numeric_limits<double>::infinity();
   // Only the floor within reach (periodic, or far from the side walls): a sphere's height alone
   // decides, and only those within reach of it are moved.
   const bool floor_only = !side_wall;
@@ -341,8 +339,8 @@ void System::wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits
       // A cheap bound on the height; the overlap itself from the sphere's position, below.
       if (floor_only && A.x.z() + R.row(2).dot(tmpl_.spheres[k].pos) > r * (1 + 1e-9)) continue;
       const Vector3d p = A.x + R * tmpl_.spheres[k].pos;
-      const double gaps[5] = {periodic_ ? inf : p.x(), periodic_ ? inf : L[0] - p.x(), periodic_ ? inf : p.y(),
-                              periodic_ ? inf : L[1] - p.y(), p.z()};
+      double gaps[5];  // periodic: the floor is the only wall (the side walls' gaps are infinite)
+      boundary_.wall_gaps(p, gaps);
       for (int w = 0; w < 5; ++w)
         if (r - gaps[w] > 0) {
           hits.push_back({k, w, r - gaps[w], p});
@@ -398,17 +396,15 @@ void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector
 template <bool kAll>
 void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, Matrix6d* damp) {
   const Body& A = bodies_[a];
-  const bool side_wall = near_side_wall(A.x, tmpl_.bounding_radius);
+  const bool side_wall = boundary_.near_side_wall(A.x, tmpl_.bounding_radius);
   if (!(A.x.z() < tmpl_.bounding_radius || side_wall)) return;
   thread_local std::vector<WallHit> hits;
   int n_wall[5] = {0, 0, 0, 0, 0};
   wall_hits(a, side_wall, hits, n_wall);
   for (const WallHit& h : hits) wall_contact<kAll>(a, h, n_wall[h.w], F, T, max_ovl, damp);
-  const auto& L = case_.domain_m;
-  const double inf = std::numeric_limits<double>::infinity();
   const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * m_trans_);
-  const double cg[5] = {periodic_ ? inf : A.x.x(), periodic_ ? inf : L[0] - A.x.x(), periodic_ ? inf : A.x.y(),
-                        periodic_ ? inf : L[1] - A.x.y(), A.x.z()};
+  double cg[5];
+  boundary_.wall_gaps(A.x, cg);
   for (int w = 0; w < 5; ++w)
     if (cg[w] < 0) F += std::max(0.0, -kc * cg[w] - gc * A.v.dot(kWallNormals[w])) * kWallNormals[w];
 }

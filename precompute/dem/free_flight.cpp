@@ -45,20 +45,15 @@ void System::begin_flights() {
 bool System::near_walls(std::size_t g, double reach) const {
   const Body& A = bodies_[g];
   const double Rb = tmpl_.bounding_radius + reach;
-  if (A.x.z() >= Rb && !near_side_wall(A.x, Rb)) return false;
+  if (A.x.z() >= Rb && !boundary_.near_side_wall(A.x, Rb)) return false;
   // A cluster's radius bounds its spheres' surfaces (wall_forces' test).
   const Matrix3d& R = rot_[g];
   for (const auto& cl : tmpl_.clusters) {
     const Vector3d cc = A.x + R * cl.centre;
     const double r = cl.radius + reach;
-    if (cc.z() < r || near_side_wall(cc, r)) return true;
+    if (cc.z() < r || boundary_.near_side_wall(cc, r)) return true;
   }
   return false;
-}
-
-bool System::near_side_wall(const Vector3d& p, double r) const {
-  const auto& L = case_.domain_m;
-  return !periodic_ && (p.x() < r || p.x() > L[0] - r || p.y() < r || p.y() > L[1] - r);
 }
 
 // m dv/dt = F + beta (u - v) with beta and u frozen at the flight's start, as liquid_step freezes

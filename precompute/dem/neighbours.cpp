@@ -31,20 +31,16 @@ std::vector<int> System::neighbours(std::size_t g) const {
 void System::build_cells() {
   const auto& L = case_.domain_m;
   // Grains may protrude above the domain top while settling starts, so the top cell row is open.
-  cx_ = std::max(1, int(L[0] / cell_));
-  cy_ = std::max(1, int(L[1] / cell_));
-  cz_ = std::max(1, int(L[2] / cell_));
-  if (periodic_) {
-    cx_ = static_cast<int>(std::lround(L[0] / cell_x_));
-    cy_ = static_cast<int>(std::lround(L[1] / cell_y_));
-  }
+  cx_ = boundary_.lateral_cells(0);
+  cy_ = boundary_.lateral_cells(1);
+  cz_ = std::max(1, int(L[2] / boundary_.cell()));
   const std::size_t nc = static_cast<std::size_t>(cx_) * cy_ * cz_;
   cell_start_.assign(nc + 1, 0);
   cell_items_.resize(bodies_.size());
   std::vector<int> idx(bodies_.size());
   for (std::size_t g = 0; g < bodies_.size(); ++g) {
     const Vector3d& p = bodies_[g].x;
-    const int ix = cell_of(p.x(), cell_x_, cx_), iy = cell_of(p.y(), cell_y_, cy_), iz = std::clamp(int(p.z() / cell_), 0, cz_ - 1);
+    const int ix = boundary_.cell_of(p.x(), boundary_.cell_x(), cx_), iy = boundary_.cell_of(p.y(), boundary_.cell_y(), cy_), iz = std::clamp(int(p.z() / boundary_.cell()), 0, cz_ - 1);
     idx[g] = (iz * cy_ + iy) * cx_ + ix;
     ++cell_start_[idx[g] + 1];
   }
@@ -59,15 +55,10 @@ void System::find_candidates(std::size_t a, NeighbourList& out) const {
   const double Rb = tmpl_.bounding_radius, reach = 2 * Rb + skin_;
   const Vector3d& xa = x_ref_[a];
   out.b.clear();
-  const int ix = cell_of(xa.x(), cell_x_, cx_), iy = cell_of(xa.y(), cell_y_, cy_), iz = std::clamp(int(xa.z() / cell_), 0, cz_ - 1);
-  // Lateral neighbour cells: clipped at walls, wrapped when periodic (then 3 distinct ones).
-  auto lateral_range = [&](int i, int n, int& lo, int& hi) {
-    lo = periodic_ ? i - 1 : std::max(0, i - 1);
-    hi = periodic_ ? i + 1 : std::min(n - 1, i + 1);
-  };
+  const int ix = boundary_.cell_of(xa.x(), boundary_.cell_x(), cx_), iy = boundary_.cell_of(xa.y(), boundary_.cell_y(), cy_), iz = std::clamp(int(xa.z() / boundary_.cell()), 0, cz_ - 1);
   int x0, x1, y0, y1;
-  lateral_range(ix, cx_, x0, x1);
-  lateral_range(iy, cy_, y0, y1);
+  boundary_.neighbour_cells(ix, cx_, x0, x1);
+  boundary_.neighbour_cells(iy, cy_, y0, y1);
   for (int z = std::max(0, iz - 1); z <= std::min(cz_ - 1, iz + 1); ++z)
     for (int yy = y0; yy <= y1; ++yy)
       for (int xx = x0; xx <= x1; ++xx) {
@@ -76,13 +67,13 @@ void System::find_candidates(std::size_t a, NeighbourList& out) const {
         for (int kb = cell_start_[c]; kb < cell_start_[c + 1]; ++kb) {
           const int b = cell_items_[kb];
           if (static_cast<std::size_t>(b) == a) continue;
-          if ((x_ref_[b] + image_shift(xa, x_ref_[b]) - xa).squaredNorm() >= reach * reach) continue;
+          if ((x_ref_[b] + boundary_.image_shift(xa, x_ref_[b]) - xa).squaredNorm() >= reach * reach) continue;
           out.b.push_back(b);
         }
       }
   std::sort(out.b.begin(), out.b.end());
   out.shift.resize(out.b.size());
-  for (std::size_t k = 0; k < out.b.size(); ++k) out.shift[k] = image_shift(xa, x_ref_[out.b[k]]);
+  for (std::size_t k = 0; k < out.b.size(); ++k) out.shift[k] = boundary_.image_shift(xa, x_ref_[out.b[k]]);
   out.ref.assign(out.b.size(), PairRef{});
   out.start.assign(out.b.size() + 1, 0);
   out.ij.clear();

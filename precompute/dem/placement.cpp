@@ -58,19 +58,13 @@ void System::initialise() {
                              " of the fill region (domain_m x fill_height_m): random sequential addition jams below 0.38; "
                              "raise fill_height_m or domain_m, or lower n_grains");
   // Placed grains in a coarse grid for the overlap test.
-  const int gx = periodic_ ? int(std::lround(L[0] / cell_x_)) : std::max(1, int(L[0] / cell_)),
-            gy = periodic_ ? int(std::lround(L[1] / cell_y_)) : std::max(1, int(L[1] / cell_)), gz = std::max(1, int(top / cell_));
+  const int gx = boundary_.lateral_cells(0), gy = boundary_.lateral_cells(1), gz = std::max(1, int(top / boundary_.cell()));
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(gx) * gy * gz);
   auto gidx = [&](const Vector3d& p) {
-    return std::array<int, 3>{cell_of(p.x(), cell_x_, gx), cell_of(p.y(), cell_y_, gy), std::clamp(int(p.z() / cell_), 0, gz - 1)};
-  };
-  // Lateral neighbour cells: clipped at walls, wrapped (three distinct ones) when periodic.
-  auto span = [&](int i, int n, int& lo, int& hi) {
-    lo = periodic_ ? i - 1 : std::max(0, i - 1);
-    hi = periodic_ ? i + 1 : std::min(n - 1, i + 1);
+    return std::array<int, 3>{boundary_.cell_of(p.x(), boundary_.cell_x(), gx), boundary_.cell_of(p.y(), boundary_.cell_y(), gy), std::clamp(int(p.z() / boundary_.cell()), 0, gz - 1)};
   };
   // Periodic: centres anywhere across the width (no wall to keep clear of).
-  const double margin_x = periodic_ ? 0.0 : Rb;
+  const double margin_x = boundary_.placement_margin(Rb);
   std::vector<Vector3d> cand;
   for (std::size_t g = 0; g < n; ++g) {
     bool placed = false;
@@ -82,14 +76,14 @@ void System::initialise() {
       sphere_positions(g, cand);
       const auto c = gidx(b.x);
       int x0, x1, y0, y1;
-      span(c[0], gx, x0, x1);
-      span(c[1], gy, y0, y1);
+      boundary_.neighbour_cells(c[0], gx, x0, x1);
+      boundary_.neighbour_cells(c[1], gy, y0, y1);
       bool clash = false;
       for (int z = std::max(0, c[2] - 1); z <= std::min(gz - 1, c[2] + 1) && !clash; ++z)
         for (int yy = y0; yy <= y1 && !clash; ++yy)
           for (int xx = x0; xx <= x1 && !clash; ++xx)
             for (int o : grid[(static_cast<std::size_t>(z) * gy + (yy + gy) % gy) * gx + (xx + gx) % gx]) {
-              const Vector3d xo = bodies_[o].x + image_shift(b.x, bodies_[o].x);
+              const Vector3d xo = bodies_[o].x + boundary_.image_shift(b.x, bodies_[o].x);
               if ((xo - b.x).squaredNorm() >= 4 * Rb * Rb) continue;
               const Matrix3d Rt = bodies_[o].q.toRotationMatrix().transpose();
               for (std::size_t k = 0; k < cand.size() && !clash; ++k) {
@@ -111,7 +105,7 @@ void System::initialise() {
                                std::to_string(n) + " grains: enlarge domain_m or fill_height_m");
   }
   if (case_.number_by_x)  // the threads' slabs' order (order_by_x), made the grains' own
-    std::stable_sort(bodies_.begin(), bodies_.end(), [&](const Body& p, const Body& q) { return lateral_x(p.x) < lateral_x(q.x); });
+    std::stable_sort(bodies_.begin(), bodies_.end(), [&](const Body& p, const Body& q) { return boundary_.wrapped_x(p.x) < boundary_.wrapped_x(q.x); });
   // Release speed: at rest, at the single-grain settling speed (the grains enter the region from
   // a column long enough to reach it), or after a free fall from release_drop_m (Eq. A2): the
   // part of the column they cross unhindered is skipped, not simulated.

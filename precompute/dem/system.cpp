@@ -63,18 +63,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
                              " grains of 4095 contact spheres each (contact keys)");
   skin_ = case_.list_skin * tmpl_.max_sphere_radius;  // lists live while no grain moves skin/2
   for (const auto& sp : tmpl_.spheres) rotation_reach_ = std::max(rotation_reach_, sp.pos.norm());
-  cell_ = 2.0 * tmpl_.bounding_radius + skin_;
-  cell_x_ = cell_y_ = cell_;
-  periodic_ = case_.lateral == "periodic";
-  if (periodic_) {
-    const int nx = int(case_.domain_m[0] / cell_), ny = int(case_.domain_m[1] / cell_);
-    if (nx < 3 || ny < 3)
-      throw std::runtime_error("lateral = periodic needs domain_m x and y of at least 3 neighbour cells (" +
-                               std::to_string(3 * cell_) + " m: 3 x (2 bounding radii + list skin)), so that a grain meets "
-                               "one image of each neighbour");
-    cell_x_ = case_.domain_m[0] / nx;
-    cell_y_ = case_.domain_m[1] / ny;
-  }
+  boundary_ = Boundary(case_.lateral == "periodic", case_.domain_m, 2.0 * tmpl_.bounding_radius + skin_);
 }
 
 // The contact laws between grains and on walls (contact/): the same damping, each its own
@@ -142,19 +131,6 @@ Vector3d System::omega(const Body& b) const {
   if (isotropic_) return b.L / inertia_.x();
   const Matrix3d R = b.q.toRotationMatrix();
   return R * (R.transpose() * b.L).cwiseQuotient(inertia_);
-}
-
-int System::cell_of(double x, double size, int n) const {
-  if (!periodic_) return std::clamp(int(x / size), 0, n - 1);
-  const int c = static_cast<int>(std::floor(x / size)) % n;
-  return c < 0 ? c + n : c;
-}
-
-// The lattice vector (multiples of the box's x and y widths) that brings `to` nearest `from`.
-Vector3d System::image_shift(const Vector3d& from, const Vector3d& to) const {
-  if (!periodic_) return Vector3d::Zero();
-  const double lx = case_.domain_m[0], ly = case_.domain_m[1];
-  return Vector3d(-lx * std::round((to.x() - from.x()) / lx), -ly * std::round((to.y() - from.y()) / ly), 0);
 }
 
 int System::n_awake() const {

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "boundary.hpp"
 #include "case_file.hpp"
 #include "contact/implicit_damping.hpp"
 #include "contact/model.hpp"
@@ -206,8 +207,6 @@ class System {
   // near something, and whether flights are flown at all this time.
   void begin_flights();
   bool near_walls(std::size_t g, double reach) const;
-  // A side wall within r of point p (never, laterally periodic).
-  bool near_side_wall(const Eigen::Vector3d& p, double r) const;
   // Grain g's free motion under force F (its weight) over span_s, exact for the step's drag.
   void fly(std::size_t g, const Eigen::Vector3d& F, double span_s);
 
@@ -249,7 +248,6 @@ class System {
   // grain's are in its own list's order.
   std::vector<int> order_;
   void order_by_x();
-  double lateral_x(const Eigen::Vector3d& p) const;  // x, wrapped into the box when periodic (the slabs' key)
   // This thread's [lo, hi) of order_. Each loop spells out its range, clock and add_busy: a shared
   // helper taking the loop body as a lambda ran 5-11 % slower on the 1000-grain bed (A/B, one thread).
   std::pair<std::ptrdiff_t, std::ptrdiff_t> owned_range() const;
@@ -318,12 +316,8 @@ class System {
   double flight_reach_ = 0;   // m: the boundary step's reach (twice the bound on any closing)
   std::vector<std::int64_t> land_step_;
   std::vector<std::uint8_t> flying_, near_, cut_short_;
-  // Cell list of grain centres (cell = 2 bounding radii + skin; periodic: the box width over a
-  // whole number of cells, at least 3, so that the 3 x 3 neighbour cells are distinct).
-  double cell_ = 0, cell_x_ = 0, cell_y_ = 0;
-  bool periodic_ = false;
-  int cell_of(double x, double size, int n) const;  // cell index along a lateral axis
-  Eigen::Vector3d image_shift(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  Boundary boundary_;  // walls or laterally periodic: cells, images, wall gaps
+  // Cell list of grain centres (cells: boundary_).
   int cx_ = 0, cy_ = 0, cz_ = 0;
   std::vector<int> cell_start_, cell_items_;
   Stats stats_;

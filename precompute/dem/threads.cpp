@@ -12,15 +12,10 @@
 
 namespace grainpack::dem {
 
-double System::lateral_x(const Eigen::Vector3d& p) const {
-  const double lx = case_.domain_m[0];
-  return periodic_ ? p.x() - lx * std::floor(p.x() / lx) : p.x();
-}
-
 // Sorted by lateral position x, ties by index.
 void System::order_by_x() {
   std::vector<std::pair<double, int>> key(bodies_.size());
-  for (std::size_t g = 0; g < bodies_.size(); ++g) key[g] = {lateral_x(bodies_[g].x), static_cast<int>(g)};
+  for (std::size_t g = 0; g < bodies_.size(); ++g) key[g] = {boundary_.wrapped_x(bodies_[g].x), static_cast<int>(g)};
   std::sort(key.begin(), key.end());
   order_.resize(key.size());
   for (std::size_t i = 0; i < key.size(); ++i) order_[i] = key[i].second;
