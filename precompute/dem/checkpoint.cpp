@@ -58,8 +58,8 @@ void System::save(const std::string& path) const {
     put(s, b.calm_steps);
   }
   if (memory_) {  // (checkpoints without contact memory keep the earlier layout)
-    put(s, static_cast<std::uint64_t>(springs_.size()));
-    for (const auto& sp : springs_) {
+    put(s, static_cast<std::uint64_t>(history_.records().size()));
+    for (const auto& sp : history_.records()) {
       put(s, sp.key);
       for (int k = 0; k < 3; ++k) put(s, sp.xi[k]);
       put(s, sp.zeta);
@@ -131,15 +131,15 @@ void System::load(const std::string& path) {
     get(s, pos, ns, path);
     const std::size_t record = v1 ? 32 : 40;
     if (ns > (s.size() - pos) / record) throw std::runtime_error(path + ": checkpoint truncated (springs)");
-    springs_.resize(ns);
-    for (auto& sp : springs_) {
+    history_.records().resize(ns);
+    for (auto& sp : history_.records()) {
       get(s, pos, sp.key, path);
       for (int k = 0; k < 3; ++k) get(s, pos, sp.xi[k], path);
       sp.zeta = grain_contact_.damping.dry_ratio;
       if (!v1) get(s, pos, sp.zeta, path);
     }
   }
-  index_springs();
+  history_.index();
   for (std::size_t g = 0; g < n; ++g) update_world(g);
 }
 }  // namespace grainpack::dem

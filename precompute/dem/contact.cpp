@@ -123,7 +123,7 @@ template <bool kAll>
   const Spring* stored = nullptr;
   if (memory_) {
     key = a_lo ? spring_key(a, b, i, j) : spring_key(b, a, j, i);
-    stored = find_spring(key);
+    stored = history_.find(key);
   }
   Vector3d xi = Vector3d::Zero(), vt = Vector3d::Zero();
   if (grain_contact_.frictional()) {
@@ -153,7 +153,7 @@ template <bool kAll>
     out.t_a += tr;
     out.t_b -= tr;
   }
-  if (memory_ && !kAll && (a_lo || B.asleep || flying_[b])) springs_out_[a].push_back({key, a_lo ? xi : Vector3d(-xi), c.damping_ratio});
+  if (memory_ && !kAll && (a_lo || B.asleep || flying_[b])) history_.written(a).push_back({key, a_lo ? xi : Vector3d(-xi), c.damping_ratio});
   max_overlap = std::max(max_overlap, delta / std::min(ri, rj));
   ++n_contacts;
   // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
@@ -233,10 +233,10 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
   touch_.resize(bodies_.size());
 #pragma omp parallel reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
   {
-    const auto [lo, hi] = owned_range();
+    const auto [lo, hi] = threads_.owned_range();
     const double t0 = omp_get_wtime();
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const std::size_t a = static_cast<std::size_t>(order_[i]);
+      const std::size_t a = static_cast<std::size_t>(threads_.grain(i));
       if (!moves(a)) continue;
       const NeighbourList& nl = lists_[a];
       pair_out_[a].resize(nl.b.size());
@@ -251,14 +251,14 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
         touch_[a][k] = touch;
       }
     }
-    add_busy(t0);
+    threads_.add_busy(t0);
   }
 #pragma omp parallel reduction(max : max_ovl) if (par_)
   {
-    const auto [lo, hi] = owned_range();
+    const auto [lo, hi] = threads_.owned_range();
     const double t0 = omp_get_wtime();
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const std::size_t a = static_cast<std::size_t>(order_[i]);
+      const std::size_t a = static_cast<std::size_t>(threads_.grain(i));
       if (!moves(a)) continue;
       Vector3d& F = F_out[a];
       Vector3d& T = T_out[a];
@@ -289,7 +289,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
       }
       wall_forces<kAll>(a, F, T, max_ovl, C);
     }
-    add_busy(t0);
+    threads_.add_busy(t0);
   }
 }
 
@@ -369,7 +369,7 @@ void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector
   const Spring* stored = nullptr;
   if (memory_) {
     key = spring_key(a, kWallBase + w, k, 0);
-    stored = find_spring(key);
+    stored = history_.find(key);
   }
   Vector3d xi = Vector3d::Zero(), vt = Vector3d::Zero();
   if (wall_contact_.frictional()) {
@@ -387,7 +387,7 @@ void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector
   }
   if (damp) add_contact_damping(*damp, arm, nw, c.dashpot, ContactModel::acting_tangential_dashpot(c));
   if (wall_contact_.rolling.on()) T += wall_contact_.rolling.torque(wa, r, std::max(0.0, f));
-  if (memory_ && !kAll) springs_out_[a].push_back({key, xi, c.damping_ratio});
+  if (memory_ && !kAll) history_.written(a).push_back({key, xi, c.damping_ratio});
   max_ovl = std::max(max_ovl, delta / r);
 }
 
@@ -414,106 +414,5 @@ template void System::forces_on<false>(std::size_t, Vector3d&, Vector3d&, double
 template void System::step_forces<true>(std::vector<Vector3d>&, std::vector<Vector3d>&, double&, std::int64_t&);
 template void System::step_forces<false>(std::vector<Vector3d>&, std::vector<Vector3d>&, double&, std::int64_t&);
 
-
-const System::Spring* System::find_spring(std::uint64_t key) const {
-  const std::size_t lo = static_cast<std::size_t>(key >> 44);
-  if (lo + 1 >= spring_first_.size()) return nullptr;
-  const auto end = spring_keys_.begin() + spring_first_[lo + 1];
-  const auto it = std::lower_bound(spring_keys_.begin() + spring_first_[lo], end, key);
-  return it != end && *it == key ? &springs_[static_cast<std::size_t>(it - spring_keys_.begin())] : nullptr;
-}
-
-void System::index_springs() {
-  spring_keys_.resize(springs_.size());
-  for (std::size_t k = 0; k < springs_.size(); ++k) spring_keys_[k] = springs_[k].key;
-  // The keys are sorted, so each grain's records are one run: its first is where the lower grain
-  // index first reaches it.
-  spring_first_.assign(bodies_.size() + 1, 0);
-  std::size_t k = 0;
-  for (std::size_t g = 0; g <= bodies_.size(); ++g) {
-    while (k < spring_keys_.size() && (spring_keys_[k] >> 44) < g) ++k;
-    spring_first_[g] = static_cast<std::uint32_t>(k);
-  }
-}
-
-
-// The springs after a force pass: those written by it (touching pairs with an awake grain) and
-// those of pairs whose grains both sleep (no force pass saw them), sorted by key. Written in grain
-// order, the step's records are sorted already (unless a pair was keyed on a sleeping or flying
-// partner's index: then everything is sorted), and are merged with the sleepers' in one pass.
-// Keys are unique, so the result is that of one sort of everything.
-void System::merge_springs() {
-  if (par_ && merge_in_place_ && merge_springs_in_place()) {
-    ++steps_merged_in_place_;
-    return;
-  }
-  const auto by_key = [](const Spring& x, const Spring& y) { return x.key < y.key; };
-  std::vector<Spring>& next = springs_next_;  // reused: no allocation per step
-  next.clear();
-  for (const auto& s : springs_) {
-    const std::uint64_t hi = (s.key >> 24) & 0xFFFFF;
-    if (bodies_[s.key >> 44].asleep && (hi >= kWallBase || bodies_[hi].asleep)) next.push_back(s);
-  }
-  const auto kept = static_cast<std::ptrdiff_t>(next.size());
-  for (auto& out : springs_out_) {
-    next.insert(next.end(), out.begin(), out.end());
-    out.clear();
-  }
-  const auto mid = next.begin() + kept;
-  if (std::is_sorted(mid, next.end(), by_key)) std::inplace_merge(next.begin(), mid, next.end(), by_key);
-  else std::sort(next.begin(), next.end(), by_key);
-  springs_.swap(next);
-  index_springs();
-}
-
-// The common case of a bed with nothing asleep, on the threads: every grain's records are keyed
-// on itself as the lower grain and written in key order, so the merge above is their
-// concatenation in grain order. Each thread then copies its own grains' records into place (and
-// their keys and runs), so the records stay in the cache of the thread that reads them next
-// step, instead of all passing through the main thread's. Returns false, changing nothing, where
-// a grain sleeps or a record is keyed on another grain (a sleeping or flying partner's).
-bool System::merge_springs_in_place() {
-  spring_count_.resize(bodies_.size());
-  bool ok = true;
-#pragma omp parallel reduction(&& : ok)
-  {
-    const auto [lo, hi] = owned_range();
-    for (std::ptrdiff_t i = lo; i < hi && ok; ++i) {
-      const std::size_t g = static_cast<std::size_t>(order_[i]);
-      const auto& out = springs_out_[g];
-      ok = !bodies_[g].asleep;
-      for (std::size_t k = 0; k < out.size() && ok; ++k)
-        ok = (out[k].key >> 44) == g && (k == 0 || out[k - 1].key < out[k].key);
-      spring_count_[g] = static_cast<std::uint32_t>(out.size());
-    }
-  }
-  if (!ok) return false;
-  std::uint32_t total = 0;
-  for (std::size_t g = 0; g < bodies_.size(); ++g) {
-    const std::uint32_t c = spring_count_[g];
-    spring_count_[g] = total;
-    total += c;
-  }
-  std::vector<Spring>& next = springs_next_;
-  next.resize(total);
-  spring_keys_.resize(total);
-  spring_first_.resize(bodies_.size() + 1);
-#pragma omp parallel
-  {
-    const auto [lo, hi] = owned_range();
-    for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const std::size_t g = static_cast<std::size_t>(order_[i]);
-      auto& out = springs_out_[g];
-      const std::size_t at = spring_count_[g];
-      std::copy(out.begin(), out.end(), next.begin() + static_cast<std::ptrdiff_t>(at));
-      for (std::size_t k = 0; k < out.size(); ++k) spring_keys_[at + k] = out[k].key;
-      spring_first_[g] = static_cast<std::uint32_t>(at);
-      out.clear();
-    }
-  }
-  spring_first_[bodies_.size()] = total;
-  springs_.swap(next);
-  return true;
-}
 
 }  // namespace grainpack::dem

@@ -31,9 +31,9 @@ void System::step() {
   int n_flying = 0, n_awake = 0;
 #pragma omp parallel reduction(+ : n_flying, n_awake) if (par_)
   {
-    const auto [lo, hi] = owned_range();
+    const auto [lo, hi] = threads_.owned_range();
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const std::size_t g = static_cast<std::size_t>(order_[i]);
+      const std::size_t g = static_cast<std::size_t>(threads_.grain(i));
       const Body& b = bodies_[g];
       flying_[g] = flying(g);
       n_flying += flying_[g];
@@ -52,16 +52,16 @@ void System::step() {
   begin_flights();
 #pragma omp parallel if (par_)
   {
-    const auto [lo, hi] = owned_range();
+    const auto [lo, hi] = threads_.owned_range();
     const double t0 = omp_get_wtime();
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const std::ptrdiff_t g = order_[i];
+      const std::ptrdiff_t g = threads_.grain(i);
       if (!bodies_[g].asleep && !flying_[g]) {
         if (move_every_sphere_ || point_grain_) update_world(static_cast<std::size_t>(g));
         else update_pose(static_cast<std::size_t>(g));  // pair_force places the spheres it tests
       }
     }
-    add_busy(t0);
+    threads_.add_busy(t0);
   }
   refresh_lists(false, classify_ ? flight_reach_ : 0.0);
   double max_ovl = stats_.max_overlap_frac;
@@ -71,21 +71,21 @@ void System::step() {
     // One sphere a grain: a pair is one distance, cheaper evaluated from both sides than shared.
 #pragma omp parallel reduction(max : max_ovl) reduction(+ : contacts) if (par_)
     {
-      const auto [lo, hi] = owned_range();
+      const auto [lo, hi] = threads_.owned_range();
       const double t0 = omp_get_wtime();
       for (std::ptrdiff_t i = lo; i < hi; ++i) {
-        const std::ptrdiff_t g = order_[i];
+        const std::ptrdiff_t g = threads_.grain(i);
         if (!bodies_[g].asleep)
           forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts, implicit_ ? &damp_[g] : nullptr);
       }
-      add_busy(t0);
+      threads_.add_busy(t0);
     }
   } else {
     step_forces<false>(force_, torque_, max_ovl, contacts);
   }
   stats_.max_overlap_frac = max_ovl;
   stats_.contact_evals += contacts;
-  if (memory_) merge_springs();
+  if (memory_) history_.merge(bodies_, threads_, par_);
   if (max_ovl > case_.max_overlap_fraction)
     throw std::runtime_error("overlap reached " + std::to_string(max_ovl) + " of a sphere radius (limit " +
                              std::to_string(case_.max_overlap_fraction) +
@@ -102,10 +102,10 @@ void System::step() {
   const double span = flight_steps_ * dt_;
 #pragma omp parallel if (par_)
   {
-    const auto [lo, hi] = owned_range();
+    const auto [lo, hi] = threads_.owned_range();
     const double t0 = omp_get_wtime();
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const std::ptrdiff_t g = order_[i];
+      const std::ptrdiff_t g = threads_.grain(i);
       Body& b = bodies_[g];
       if (b.asleep || flying_[g]) {
         if (b.asleep) grain_ke_[g] = 0;  // a sleeper holds none (the sum below reads every grain)
@@ -153,7 +153,7 @@ void System::step() {
         }
       }
     }
-    add_busy(t0);
+    threads_.add_busy(t0);
   }
   if (bad >= 0)
     throw std::runtime_error("numerical blow-up: grain " + std::to_string(bad) + " has a non-finite state at step " +
@@ -181,7 +181,7 @@ void System::step() {
   // hold none).
   step_ke_ = 0;
   for (std::ptrdiff_t g = 0; g < n; ++g) step_ke_ += grain_ke_[g];
-  if (par_) balance_threads();
+  if (par_) threads_.balance();
   ++stats_.steps;
   stats_.time += dt_;
 }

@@ -239,10 +239,10 @@ void System::refresh_lists(bool all, double margin) {
   const auto mark = [&](int g) { std::atomic_ref<std::uint8_t>(need_world_[static_cast<std::size_t>(g)]).store(1, std::memory_order_relaxed); };
 #pragma omp parallel reduction(|| : any, new_candidates) if (par_)
   {
-    const auto [lo, hi] = owned_range();
+    const auto [lo, hi] = threads_.owned_range();
     const double t0 = omp_get_wtime();
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const std::ptrdiff_t g = order_[i];
+      const std::ptrdiff_t g = threads_.grain(i);
       if (bodies_[g].asleep || flying_[g]) continue;
       NeighbourList& L = lists_[g];
       if (!has_list_[g]) {
@@ -266,7 +266,7 @@ void System::refresh_lists(bool all, double margin) {
         }
       }
     }
-    add_busy(t0);
+    threads_.add_busy(t0);
   }
   if (new_candidates) ++candidates_version_;
   if (!any) return;

@@ -133,6 +133,12 @@ Vector3d System::omega(const Body& b) const {
   return R * (R.transpose() * b.L).cwiseQuotient(inertia_);
 }
 
+void System::order_by_x() {
+  std::vector<double> key(bodies_.size());
+  for (std::size_t g = 0; g < bodies_.size(); ++g) key[g] = boundary_.wrapped_x(bodies_[g].x);
+  threads_.sort_by(key);
+}
+
 int System::n_awake() const {
   int k = 0;
   for (const auto& b : bodies_) k += !b.asleep;
@@ -179,15 +185,12 @@ void System::reset_derived() {
   lists_.assign(n, {});
   ++candidates_version_;
   x_ref_.assign(n, Vector3d::Zero());
-  order_.resize(n);
-  for (std::size_t g = 0; g < n; ++g) order_[g] = static_cast<int>(g);
+  threads_.reset(n);
   has_list_.assign(n, 0);
   need_world_.assign(n, 0);
   rebuilt_.assign(n, {});
   cell_start_.clear();  // no grain-level list yet
-  springs_.clear();
-  index_springs();
-  springs_out_.assign(n, {});
+  history_.reset(n);
   land_step_.assign(n, 0);
   flying_.assign(n, 0);
   near_.assign(n, 0);

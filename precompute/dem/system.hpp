@@ -20,24 +20,13 @@
 #include "collective.hpp"
 #include "drag.hpp"
 #include "grain.hpp"
+#include "body.hpp"
 #include "liquid.hpp"
+#include "springs.hpp"
+#include "threads.hpp"
 
 namespace grainpack::dem {
 
-// Threads' ranges of a grain order: split[t] to split[t + 1] for thread t (split[0] = 0,
-// split[T] = n), after they ran busy_s[t] seconds on them. Returned: the bounds moved half way
-// towards those at which all would have taken the same time, each range keeping a grain at least
-// (threads.cpp). Unchanged where a thread measured nothing.
-std::vector<std::ptrdiff_t> rebalanced_split(const std::vector<std::ptrdiff_t>& split, const std::vector<double>& busy_s);
-
-struct Body {
-  Eigen::Vector3d x = Eigen::Vector3d::Zero();  // centre of mass, m
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();  // m/s
-  Eigen::Vector3d L = Eigen::Vector3d::Zero();  // angular momentum (world frame), kg m^2/s
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  // body -> world
-  std::int32_t asleep = 0;
-  std::int32_t calm_steps = 0;
-};
 
 // phi(z) = (1 - e^-z) / z: the weight of a relaxation over one step of z relaxation times (the
 // exact drag step's, and a free flight's velocity).
@@ -116,8 +105,8 @@ class System {
   void skip_far_pairs(bool on) { skip_far_pairs_ = on; }
   // Merge the contact records on the threads where that applies (on by default; the results
   // must not change: tests compare the two), and how many steps did.
-  void merge_springs_in_place(bool on) { merge_in_place_ = on; }
-  std::int64_t steps_merged_in_place() const { return steps_merged_in_place_; }
+  void merge_springs_in_place(bool on) { history_.merge_in_place = on; }
+  std::int64_t steps_merged_in_place() const { return history_.steps_merged_in_place(); }
 
   // World positions of grain g's contact spheres.
   void sphere_positions(std::size_t g, std::vector<Eigen::Vector3d>& out) const;
@@ -237,29 +226,8 @@ class System {
   std::vector<Eigen::Vector3d> force_, torque_;
   std::vector<std::vector<PairForce>> pair_out_;  // scratch: per grain and candidate, step_forces' pairs
   std::vector<std::vector<std::uint8_t>> touch_;  // scratch: as pair_out_, its touch flags, dense
-  // The threads' share of the grains (threads.cpp): every per-step parallel loop runs over
-  // order_, each thread over its own contiguous range of it (owned_range), the same in every loop
-  // and step. order_ is the grains sorted by lateral position at each grain-level list build
-  // (order_by_x): a thread's grains neighbour each other, and their data and most of their
-  // partners' stay in its core's cache. (Dealt out by index, half of every grain's partners, and
-  // its own data from the loop before, sat in the other core's cache; on the 2-core dev VM a
-  // cache line takes ~240 ns to cross, docs/benchmarks.md 7.) The ranges' bounds (split_) follow
-  // the threads' busy time (balance_threads). Which thread does what changes no sum: each
-  // grain's are in its own list's order.
-  std::vector<int> order_;
-  void order_by_x();
-  // This thread's [lo, hi) of order_. Each loop spells out its range, clock and add_busy: a shared
-  // helper taking the loop body as a lambda ran 5-11 % slower on the 1000-grain bed (A/B, one thread).
-  std::pair<std::ptrdiff_t, std::ptrdiff_t> owned_range() const;
-  void add_busy(double since);  // this thread's time in a loop since omp_get_wtime() read `since`
-  void balance_threads();
-  std::vector<std::ptrdiff_t> split_;
-  struct alignas(64) Busy {  // a cache line each: the threads write them at once
-    double s = 0;
-  };
-  std::vector<Busy> busy_;
-  int balance_steps_ = 0;
-  static constexpr int kBalanceSteps = 32;
+  ThreadPartition threads_;  // which grains each thread steps (threads.hpp)
+  void order_by_x();         // threads_ sorted by lateral position
   std::vector<std::uint8_t> idle_;                // scratch: per grain, asleep or flying this step
   // Per grain and candidate: the grain's index in the candidate's list (-1: not in it), valid
   // while reverse_version_ == candidates_version_ (which every change of a candidate list bumps).
@@ -306,8 +274,6 @@ class System {
   bool par_ = true;
   bool move_every_sphere_ = false;
   bool skip_far_pairs_ = true;
-  bool merge_in_place_ = true;
-  std::int64_t steps_merged_in_place_ = 0;
   // Multirate: flights last flight_steps_ steps; per grain, the step at which its flight ends
   // (not flying when <= the step count); near_: something can touch the grain within the
   // coming flight (written by the boundary step's force pass); cut_short_: a flier was touched.
@@ -321,38 +287,8 @@ class System {
   int cx_ = 0, cy_ = 0, cz_ = 0;
   std::vector<int> cell_start_, cell_items_;
   Stats stats_;
-  // Contact memory (memory_): for each touching sphere pair between grains, or sphere and wall,
-  // the tangential spring of Coulomb friction (the pair's accumulated tangential displacement, of
-  // the higher-index grain's sphere relative to the lower's, in the tangent plane) and the damping
-  // ratio set at its impact, sorted by spring_key. Each step writes the records of touching pairs
-  // anew (a pair that separates loses its record); pairs of two sleepers, and a sleeper's wall
-  // contacts, keep theirs.
-  struct Spring {
-    std::uint64_t key;
-    Eigen::Vector3d xi;
-    double zeta;  // damping ratio fixed at the impact that began the contact
-  };
-  std::vector<Spring> springs_, springs_next_;     // (next: merge scratch, kept for its capacity)
-  // springs_' keys alone, dense (8 bytes a record, not 40): the lookup's binary search, once per
-  // touching sphere pair, then stays in cache. index_springs() after every change of springs_.
-  std::vector<std::uint64_t> spring_keys_;
-  // Per grain g, the first record keyed on g as the lower grain (n + 1 entries): a lookup searches
-  // only its own grain's few records, in a line or two of cache, not the whole key array.
-  std::vector<std::uint32_t> spring_first_;
-  void index_springs();
-  std::vector<std::vector<Spring>> springs_out_;  // per grain: the springs it wrote this step
-  const Spring* find_spring(std::uint64_t key) const;
-  void merge_springs();
-  bool merge_springs_in_place();           // merge_springs' threaded path, where it applies
-  std::vector<std::uint32_t> spring_count_;  // scratch: per grain, its records this step, then their offset
+  ContactHistory history_;  // contact memory (memory_): springs and impact damping (springs.hpp)
 };
-
-// Walls in contact keys: grain index kWallBase + w (w = 0..4: x = 0, x = Lx, y = 0, y = Ly, floor).
-inline constexpr std::uint64_t kWallBase = (1u << 20) - 8;
-// Grain pair (lo < hi) and their sphere indices in 20 + 20 + 12 + 12 bits.
-inline std::uint64_t spring_key(std::uint64_t lo, std::uint64_t hi, std::uint64_t s_lo, std::uint64_t s_hi) {
-  return lo << 44 | hi << 24 | s_lo << 12 | s_hi;
-}
 
 }  // namespace grainpack::dem
 

@@ -2,7 +2,7 @@
 // DEM threads: which grains each thread steps. Each thread keeps one lateral slab of grains in
 // every per-step loop and from step to step, and the slabs' widths follow the threads' measured
 // busy time. Nothing here changes a result: each grain's sums are in its own list's order.
-#include "system.hpp"
+#include "threads.hpp"
 
 #include <omp.h>
 
@@ -12,16 +12,20 @@
 
 namespace grainpack::dem {
 
-// Sorted by lateral position x, ties by index.
-void System::order_by_x() {
-  std::vector<std::pair<double, int>> key(bodies_.size());
-  for (std::size_t g = 0; g < bodies_.size(); ++g) key[g] = {boundary_.wrapped_x(bodies_[g].x), static_cast<int>(g)};
+void ThreadPartition::reset(std::size_t n) {
+  order_.resize(n);
+  for (std::size_t g = 0; g < n; ++g) order_[g] = static_cast<int>(g);
+}
+
+void ThreadPartition::sort_by(const std::vector<double>& by) {
+  std::vector<std::pair<double, int>> key(by.size());
+  for (std::size_t g = 0; g < by.size(); ++g) key[g] = {by[g], static_cast<int>(g)};
   std::sort(key.begin(), key.end());
   order_.resize(key.size());
   for (std::size_t i = 0; i < key.size(); ++i) order_[i] = key[i].second;
 }
 
-std::pair<std::ptrdiff_t, std::ptrdiff_t> System::owned_range() const {
+std::pair<std::ptrdiff_t, std::ptrdiff_t> ThreadPartition::owned_range() const {
   const auto n = static_cast<std::ptrdiff_t>(order_.size());
   const int T = omp_get_num_threads(), t = omp_get_thread_num();
   if (T == 1) return {0, n};
@@ -29,7 +33,7 @@ std::pair<std::ptrdiff_t, std::ptrdiff_t> System::owned_range() const {
   return {split_[t], split_[t + 1]};
 }
 
-void System::add_busy(double since) {
+void ThreadPartition::add_busy(double since) {
   if (omp_get_num_threads() > 1 && busy_.size() > static_cast<std::size_t>(omp_get_thread_num()))
     busy_[omp_get_thread_num()].s += omp_get_wtime() - since;
 }
@@ -56,9 +60,9 @@ std::vector<std::ptrdiff_t> rebalanced_split(const std::vector<std::ptrdiff_t>& 
   return out;
 }
 
-// Every kBalanceSteps threaded steps the slabs move by rebalanced_split. (The thread that also
-// runs the serial parts, and a slab with a denser bed, would otherwise wait at every loop's end.)
-void System::balance_threads() {
+// The thread that also runs the serial parts, and a slab with a denser bed, would otherwise wait
+// at every loop's end.
+void ThreadPartition::balance() {
   const auto n = static_cast<std::ptrdiff_t>(order_.size());
   const int T = omp_get_max_threads();
   if (T < 2 || n < 2 * T) return;
