@@ -140,6 +140,6 @@ void System::load(const std::string& path) {
     }
   }
   history_.index();
-  for (std::size_t g = 0; g < n; ++g) update_world(g);
+  for (std::size_t g = 0; g < n; ++g) poses_.update_world(g, bodies_[g]);
 }
 }  // namespace grainpack::dem

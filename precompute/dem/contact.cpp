@@ -67,8 +67,8 @@ template <bool kAll>
     // keeps a relative slack of 1e-9 on the squared distance (~1e-16 m of a 4e-4 m sphere pair
     // is 1e-12) and the world-frame test decides: the touching set, its order and so the
     // trajectory are those of the world-frame scan bit for bit.
-    const Matrix3d& Ra = rot_[a];
-    const Matrix3d Rab = Ra.transpose() * rot_[b];
+    const Matrix3d& Ra = poses_.rot[a];
+    const Matrix3d Rab = Ra.transpose() * poses_.rot[b];
     const Vector3d c = Ra.transpose() * (bodies_[b].x + sh - bodies_[a].x);
     for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
       const auto [i, j] = nl.ij[e];
@@ -98,8 +98,8 @@ template <bool kAll>
   const Vector3d& sh = nl.shift[k];
   const Body& A = bodies_[a];
   const Body& B = bodies_[b];
-  const Vector3d wa = omega_[a];
-  const Vector3d wb = B.asleep ? Vector3d::Zero() : omega_[b];
+  const Vector3d wa = poses_.omega[a];
+  const Vector3d wb = B.asleep ? Vector3d::Zero() : poses_.omega[b];
   const Vector3d xb = B.x + sh;
   const auto [i, j] = nl.ij[e];
   const double ri = tmpl_.spheres[i].radius, rj = tmpl_.spheres[j].radius;
@@ -113,9 +113,9 @@ template <bool kAll>
   const double vn = (vb - va).dot(n);  // > 0: separating
   // The mass this contact moves: translation and rotation of both grains (a sleeper's none).
   const Vector3d ca = arm_a.cross(n), cb = (cp - xb).cross(n);
-  const Matrix3d& Ia = inv_inertia_world_[a];
+  const Matrix3d& Ia = poses_.inv_inertia[a];
   double inv_m = 1.0 / m_trans_ + ca.dot(Ia * ca);
-  if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(inv_inertia_world_[b] * cb);
+  if (!B.asleep) inv_m += 1.0 / m_trans_ + cb.dot(poses_.inv_inertia[b] * cb);
   // Contact memory: both grains of a pair read the same stored record; the lower index (or the
   // awake one of the two) stores the update.
   const bool a_lo = a < b;
@@ -320,7 +320,7 @@ const Vector3d kWallNormals[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3
 // of the critical damping, as between grains, needs their count).
 void System::wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits, int n_wall[5]) const {
   const Body& A = bodies_[a];
-  const Matrix3d& R = rot_[a];
+  const Matrix3d& R = poses_.rot[a];
   const auto& L = case_.domain_m;
   // Only the floor within reach (periodic, or far from the side walls): a sphere's height alone
   // decides, and only those within reach of it are moved.
@@ -355,7 +355,7 @@ void System::wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits
 template <bool kAll>
 void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector3d& F, Vector3d& T, double& max_ovl, Matrix6d* damp) {
   const Body& A = bodies_[a];
-  const Vector3d wa = omega_[a];
+  const Vector3d wa = poses_.omega[a];
   const int k = h.k, w = h.w;
   const Vector3d& nw = kWallNormals[w];
   const double r = tmpl_.spheres[k].radius, delta = h.delta;
@@ -364,7 +364,7 @@ void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector
   const Vector3d vc = A.v + wa.cross(arm);
   const double vn = vc.dot(nw);  // > 0: leaving the wall
   const Vector3d cw = arm.cross(nw);
-  const double inv_m = 1.0 / m_trans_ + cw.dot(inv_inertia_world_[a] * cw);
+  const double inv_m = 1.0 / m_trans_ + cw.dot(poses_.inv_inertia[a] * cw);
   std::uint64_t key = 0;
   const Spring* stored = nullptr;
   if (memory_) {

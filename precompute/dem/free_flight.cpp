@@ -34,7 +34,7 @@ void System::begin_flights() {
   for (std::size_t g = 0; g < bodies_.size(); ++g) {
     const Body& b = bodies_[g];
     if (b.asleep) continue;
-    v_max = std::max(v_max, b.v.norm() + omega(b).norm() * rotation_reach_);
+    v_max = std::max(v_max, b.v.norm() + poses_.omega_of(b).norm() * rotation_reach_);
     a_max = std::max(a_max, force_[g].norm() / m_trans_);
   }
   const double span = flight_steps_ * dt_;
@@ -47,7 +47,7 @@ bool System::near_walls(std::size_t g, double reach) const {
   const double Rb = tmpl_.bounding_radius + reach;
   if (A.x.z() >= Rb && !boundary_.near_side_wall(A.x, Rb)) return false;
   // A cluster's radius bounds its spheres' surfaces (wall_forces' test).
-  const Matrix3d& R = rot_[g];
+  const Matrix3d& R = poses_.rot[g];
   for (const auto& cl : tmpl_.clusters) {
     const Vector3d cc = A.x + R * cl.centre;
     const double r = cl.radius + reach;
@@ -83,12 +83,12 @@ void System::fly(std::size_t g, const Vector3d& F, double span) {
   const Vector3d c = (F + beta * u) / m;
   b.x += b.v * (span * phi(z)) + c * (span * span * psi(z));
   b.v = b.v * std::exp(-z) + c * (span * phi(z));
-  const Vector3d w = omega(b);
+  const Vector3d w = poses_.omega_of(b);
   if (!point_grain_) turn(b.q, w, w.norm() * span * phi(zr));
   b.L *= std::exp(-zr);
   // Its partners test their pairs against where it now is.
-  if (point_grain_) update_world(g);
-  else update_pose(g);
+  if (point_grain_) poses_.update_world(g, bodies_[g]);
+  else poses_.update_pose(g, bodies_[g]);
 }
 
 }  // namespace grainpack::dem

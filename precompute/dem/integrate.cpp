@@ -57,8 +57,8 @@ void System::step() {
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
       const std::ptrdiff_t g = threads_.grain(i);
       if (!bodies_[g].asleep && !flying_[g]) {
-        if (move_every_sphere_ || point_grain_) update_world(static_cast<std::size_t>(g));
-        else update_pose(static_cast<std::size_t>(g));  // pair_force places the spheres it tests
+        if (move_every_sphere_ || point_grain_) poses_.update_world(static_cast<std::size_t>(g), bodies_[g]);
+        else poses_.update_pose(static_cast<std::size_t>(g), bodies_[g]);  // pair_force places the spheres it tests
       }
     }
     threads_.add_busy(t0);
@@ -130,7 +130,7 @@ void System::step() {
         b.x += b.v * dt_;
         b.L = (b.L + torque_[g] * dt_) * decay;
       }
-      const Vector3d w = omega(b);
+      const Vector3d w = poses_.omega_of(b);
       // A sphere's orientation is never used; a flier turned in its flight.
       if (!flies && !point_grain_) turn(b.q, w, w.norm() * dt_);
       grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(w);
@@ -149,7 +149,7 @@ void System::step() {
           b.v.setZero();
           b.L.setZero();
           grain_ke_[g] = 0;
-          update_world(static_cast<std::size_t>(g));  // a sleeper's cached spheres are where it rests
+          poses_.update_world(static_cast<std::size_t>(g), bodies_[g]);  // a sleeper's cached spheres are where it rests
         }
       }
     }
@@ -207,7 +207,7 @@ void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
   const double I = inertia_.mean(), beta_r = liquid_.rotational_drag;
   if (damped(g)) {
     Vector3d dv, dL;
-    implicit_damped_change(g, F + beta * slip, T - beta_r * omega_[g], m, phi(beta * dt_ / m), phi(beta_r * dt_ / I), dv, dL);
+    implicit_damped_change(g, F + beta * slip, T - beta_r * poses_.omega[g], m, phi(beta * dt_ / m), phi(beta_r * dt_ / I), dv, dL);
     b.v += dv;
     b.x += b.v * dt_;
     b.L += dL;
@@ -215,7 +215,7 @@ void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
   }
   b.v += (F + beta * slip) * (dt_ / m * phi(beta * dt_ / m));
   b.x += b.v * dt_;
-  b.L += (T - beta_r * omega_[g]) * (dt_ * phi(beta_r * dt_ / I));
+  b.L += (T - beta_r * poses_.omega[g]) * (dt_ * phi(beta_r * dt_ / I));
 }
 
 namespace {
@@ -251,7 +251,7 @@ void solve_spd6(Matrix6d& A, double b[6]) {
 void System::implicit_damped_change(std::size_t g, const Vector3d& F, const Vector3d& T, double m, double phi_t,
                                     double phi_r, Vector3d& dv, Vector3d& dL) const {
   const Eigen::Matrix3d I_world = isotropic_ ? Eigen::Matrix3d(Eigen::Matrix3d::Identity() * inertia_.x())
-                                             : Eigen::Matrix3d(inv_inertia_world_[g].inverse());
+                                             : Eigen::Matrix3d(poses_.inv_inertia[g].inverse());
   Matrix6d A = dt_ * damp_[g];  // lower triangle
   A.topLeftCorner<3, 3>().diagonal().array() += m / phi_t;
   A.bottomRightCorner<3, 3>() += I_world / phi_r;

@@ -94,9 +94,9 @@ void System::build_pair(std::size_t a, int b, const Vector3d& sh, PairRef& ref, 
   const double Rb = tmpl_.bounding_radius, skin = skin_;
   const Matrix3d Rat = A.q.toRotationMatrix().transpose();
   const std::size_t first = ij.size();
-  const auto& pb = world_[b];
-  const auto& cb = world_clusters_[b];
-  const auto& ca_world = world_clusters_[a];
+  const auto& pb = poses_.spheres[b];
+  const auto& cb = poses_.clusters[b];
+  const auto& ca_world = poses_.clusters[a];
   for (std::size_t kc = 0; kc < cb.size(); ++kc) {
     const auto& cl = tmpl_.clusters[kc];
     const double reach = Rb + cl.radius + skin;
@@ -172,8 +172,7 @@ void System::rebuild_grain_lists(bool all, double margin) {
 #pragma omp parallel for schedule(static) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g)
     if (!bodies_[g].asleep) {
-      sphere_positions(static_cast<std::size_t>(g), world_[g]);
-      update_clusters(static_cast<std::size_t>(g));
+      poses_.place_spheres(static_cast<std::size_t>(g), bodies_[g]);
     }
   for (std::ptrdiff_t g = 0; g < n; ++g) x_ref_[g] = bodies_[g].x;
   order_by_x();
@@ -276,8 +275,7 @@ void System::refresh_lists(bool all, double margin) {
     if (need_world_[g]) {
       need_world_[g] = 0;
       if (bodies_[g].asleep) continue;  // a sleeper's cached spheres are where it rests
-      sphere_positions(static_cast<std::size_t>(g), world_[g]);
-      update_clusters(static_cast<std::size_t>(g));
+      poses_.place_spheres(static_cast<std::size_t>(g), bodies_[g]);
     }
 #pragma omp parallel for schedule(dynamic, 8) if (par)
   for (std::ptrdiff_t g = 0; g < n; ++g)

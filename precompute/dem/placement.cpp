@@ -113,7 +113,7 @@ void System::initialise() {
   if (case_.release == "free_fall") v0 = grainpack::detail::free_fall_velocity(case_.gravity_m_s2, case_.release_drop_m);
   if (case_.release == "terminal") v0 = case_groups(case_).v_sed;
   for (auto& b : bodies_) b.v = Vector3d(0, 0, -v0);
-  for (std::size_t g = 0; g < n; ++g) update_world(g);
+  for (std::size_t g = 0; g < n; ++g) poses_.update_world(g, bodies_[g]);
   stats_ = Stats{};
 }
 

@@ -35,6 +35,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   // restitution stay on the physical grain).
   mass_ *= case_.inertia_scale;
   inertia_ *= case_.inertia_scale;
+  poses_.configure(tmpl_, inertia_, isotropic_, point_grain_);
   liquid_.translational_mass *= case_.inertia_scale;
   m_trans_ = liquid_.translational_mass;  // = mass_ without a liquid
   // A contact at lever arm R sees the mass 1 / (1/m + R^2/I): a tip contact of a dendrite sees
@@ -81,57 +82,7 @@ void System::set_contact_laws() {
   wall_contact_ = {kw_, case_.tangential_stiffness_ratio * kw_, case_.wall_friction, case_.dashpot_tension, dt_, damping, rolling};
 }
 
-void System::sphere_positions(std::size_t g, std::vector<Vector3d>& out) const {
-  if (point_grain_) {
-    out.assign(1, bodies_[g].x);
-    return;
-  }
-  const Matrix3d R = bodies_[g].q.toRotationMatrix();
-  out.resize(tmpl_.spheres.size());
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] = bodies_[g].x + R * tmpl_.spheres[k].pos;
-}
-
-void System::update_world(std::size_t g) {
-  const Matrix3d& R = update_pose(g);
-  update_clusters(g);
-  auto& w = world_[g];
-  w.resize(tmpl_.spheres.size());
-  if (point_grain_) {
-    w[0] = bodies_[g].x;
-    return;
-  }
-  for (std::size_t k = 0; k < w.size(); ++k) w[k] = bodies_[g].x + R * tmpl_.spheres[k].pos;
-}
-
-// Cluster centres serve the list builds and a sleeper's neighbours only: refreshed at each list
-// build and when a grain's spheres are all placed, not every step.
-void System::update_clusters(std::size_t g) {
-  auto& wc = world_clusters_[g];
-  wc.resize(tmpl_.clusters.size());
-  for (std::size_t k = 0; k < wc.size(); ++k) wc[k] = bodies_[g].x + rot_[g] * tmpl_.clusters[k].centre;
-}
-
-const Matrix3d& System::update_pose(std::size_t g) {
-  if (point_grain_) {  // rot_ stays the identity: nothing depends on a sphere's orientation
-    omega_[g] = bodies_[g].L / inertia_.x();
-    return rot_[g];
-  }
-  const Matrix3d R = bodies_[g].q.toRotationMatrix();
-  rot_[g] = R;
-  if (isotropic_) {  // inv_inertia_world_ is I^-1 1 for good (reset_derived)
-    omega_[g] = bodies_[g].L / inertia_.x();
-  } else {
-    inv_inertia_world_[g] = R * inertia_.cwiseInverse().asDiagonal() * R.transpose();
-    omega_[g] = R * (R.transpose() * bodies_[g].L).cwiseQuotient(inertia_);  // = omega(body), once per step
-  }
-  return rot_[g];
-}
-
-Vector3d System::omega(const Body& b) const {
-  if (isotropic_) return b.L / inertia_.x();
-  const Matrix3d R = b.q.toRotationMatrix();
-  return R * (R.transpose() * b.L).cwiseQuotient(inertia_);
-}
+void System::sphere_positions(std::size_t g, std::vector<Vector3d>& out) const { poses_.sphere_positions(bodies_[g], out); }
 
 void System::order_by_x() {
   std::vector<double> key(bodies_.size());
@@ -147,7 +98,7 @@ int System::n_awake() const {
 
 double System::kinetic_energy() const {
   double e = 0;
-  for (const auto& b : bodies_) e += 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(omega(b));
+  for (const auto& b : bodies_) e += 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(poses_.omega_of(b));
   return e;
 }
 
@@ -159,7 +110,7 @@ bool System::at_rest() const {
 }
 
 std::vector<Vector3d> System::unbalanced_forces(std::vector<Vector3d>* torques, bool each_pair_once) {
-  for (std::size_t g = 0; g < bodies_.size(); ++g) update_world(g);
+  for (std::size_t g = 0; g < bodies_.size(); ++g) poses_.update_world(g, bodies_[g]);
   refresh_lists(true);
   std::vector<Vector3d> out(bodies_.size()), T(bodies_.size());
   double ovl = 0;
@@ -174,11 +125,7 @@ std::vector<Vector3d> System::unbalanced_forces(std::vector<Vector3d>* torques, 
 // Everything computed from the bodies (caches, lists, scratch): rebuilt, never saved.
 void System::reset_derived() {
   const std::size_t n = bodies_.size();
-  world_.assign(n, {});
-  world_clusters_.assign(n, {});
-  inv_inertia_world_.assign(n, isotropic_ ? Matrix3d(Matrix3d::Identity() / inertia_.x()) : Matrix3d::Zero());
-  rot_.assign(n, Matrix3d::Identity());
-  omega_.assign(n, Vector3d::Zero());
+  poses_.reset(n);
   wake_flag_.assign(n, 0);
   force_.assign(n, Vector3d::Zero());
   torque_.assign(n, Vector3d::Zero());

@@ -22,6 +22,7 @@
 #include "grain.hpp"
 #include "body.hpp"
 #include "liquid.hpp"
+#include "poses.hpp"
 #include "springs.hpp"
 #include "threads.hpp"
 
@@ -117,9 +118,6 @@ class System {
   static bool is_checkpoint(const std::string& path);  // starts with the checkpoint magic
 
  private:
-  void update_world(std::size_t g);   // every contact sphere of g
-  const Eigen::Matrix3d& update_pose(std::size_t g);  // rotation, inertia, omega
-  void update_clusters(std::size_t g);                // cluster centres from the pose
   void build_cells();
   struct NeighbourList;
   struct PairRef;
@@ -159,7 +157,7 @@ class System {
   // Centre of contact sphere i of grain g: the same numbers update_world stores (x + R p), placed
   // where a listed pair needs them rather than every listed sphere of every grain each step.
   Eigen::Vector3d sphere_centre(std::size_t g, int i) const {
-    return spheres_stored() ? world_[g][i] : Eigen::Vector3d(bodies_[g].x + rot_[g] * tmpl_.spheres[i].pos);
+    return spheres_stored() ? poses_.spheres[g][i] : Eigen::Vector3d(bodies_[g].x + poses_.rot[g] * tmpl_.spheres[i].pos);
   }
   // A contact sphere k touching wall w (0..4: x = 0, x = Lx, y = 0, y = Ly, floor) by delta at centre p.
   struct WallHit {
@@ -182,7 +180,6 @@ class System {
   // only (equilibrium checks); otherwise the awake ones, advancing the contact memory (a step).
   template <bool kAll>
   void step_forces(std::vector<Eigen::Vector3d>& F, std::vector<Eigen::Vector3d>& T, double& max_ovl, std::int64_t& n_contacts);
-  Eigen::Vector3d omega(const Body& b) const;
   void liquid_step(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T);
   // implicit_dashpot: grain g's changes of velocity and of angular momentum over the step, from
   // the step's explicit force and torque (its dashpots at the step's start velocities) and the
@@ -215,13 +212,7 @@ class System {
   // Per-contact memory (tangential spring, impact damping): friction, wall friction or lubrication.
   bool memory_ = false;
   std::vector<Body> bodies_;
-  // Sphere centres per grain, for the pair-list builds (placed when a build reads them, and when a
-  // grain falls asleep); the force pass places the spheres it tests from the poses instead.
-  std::vector<std::vector<Eigen::Vector3d>> world_;
-  std::vector<std::vector<Eigen::Vector3d>> world_clusters_;  // cached cluster centres
-  std::vector<Eigen::Matrix3d> inv_inertia_world_;             // cached R I^-1 R^T
-  std::vector<Eigen::Matrix3d> rot_;                           // cached rotation matrices
-  std::vector<Eigen::Vector3d> omega_;                         // cached angular velocities
+  GrainPoses poses_;  // rotations, angular velocities, placed spheres (poses.hpp)
   std::vector<std::uint8_t> wake_flag_;
   std::vector<Eigen::Vector3d> force_, torque_;
   std::vector<std::vector<PairForce>> pair_out_;  // scratch: per grain and candidate, step_forces' pairs

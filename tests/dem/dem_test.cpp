@@ -247,7 +247,8 @@ TEST(ConservationTest, MomentumWithoutWallsAndGravity) {
 }
 
 TEST(SetupTest, RandomSequentialAdditionLeavesNoOverlap) {
-  System s = test::placed_dendrites(Case{}, 50, 120, {0.05, 0.05, 0.08});
+  const auto owned = test::placed_dendrites(Case{}, 50, 120, {0.05, 0.05, 0.08});
+  System& s = *owned;
   test::expect_weight_only(s);
 }
 

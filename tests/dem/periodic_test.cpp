@@ -69,7 +69,8 @@ TEST(PeriodicTest, NarrowBoxIsRefusedWithTheWidthItNeeds) {
 TEST(PeriodicTest, SetupLeavesNoOverlapWithAnyImage) {
   Case c = periodic_box(60);
   c.gravity_m_s2 = 9.81;
-  System s = test::placed_dendrites(c, 60, 60, {0.04, 0.04, 0.08}, 60);
+  const auto owned = test::placed_dendrites(c, 60, 60, {0.04, 0.04, 0.08}, 60);
+  System& s = *owned;
   bool outside_margin = false;
   for (const auto& b : s.bodies()) outside_margin |= b.x.x() < s.grain().bounding_radius || b.x.x() > 0.04 - s.grain().bounding_radius;
   EXPECT_TRUE(outside_margin) << "periodic placement should use the whole width";

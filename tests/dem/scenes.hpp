@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <memory>
 #include <cmath>
 
 #include "case_file.hpp"
@@ -58,14 +59,14 @@ struct SphereOnSleeper {
 };
 
 // n dendrites of a few contact spheres, placed by random sequential addition in a box.
-inline System placed_dendrites(Case c, int n, int n_spheres, std::array<double, 3> domain, double theta_deg = 45) {
+inline std::unique_ptr<System> placed_dendrites(Case c, int n, int n_spheres, std::array<double, 3> domain, double theta_deg = 45) {
   c.shape = "dendrite";
   c.theta_deg = theta_deg;
   c.n_spheres = n_spheres;
   c.n_grains = n;
   c.domain_m = domain;
-  System s(c, make_template(c));
-  s.initialise();
+  auto s = std::make_unique<System>(c, make_template(c));
+  s->initialise();
   return s;
 }
 

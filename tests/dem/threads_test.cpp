@@ -142,7 +142,8 @@ TEST(ThreadsTest, NumberingByXRelabelsThePlacementInLateralOrder) {
     k.number_by_x = by_x;
     return test::placed_dendrites(k, 60, 60, {0.04, 0.04, 0.08});
   };
-  System in_order = placed(false), by_x = placed(true);
+  const auto in_order_owned = placed(false), by_x_owned = placed(true);
+  System &in_order = *in_order_owned, &by_x = *by_x_owned;
   const double L = 0.04;
   auto wrapped = [&](double x) { return x - L * std::floor(x / L); };
   bool sorted_already = true;
