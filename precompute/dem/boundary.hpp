@@ -24,6 +24,7 @@ class Boundary {
   double cell() const { return cell_; }      // m, vertically (and laterally with walls)
   double cell_x() const { return cell_x_; }  // m, across the width
   double cell_y() const { return cell_y_; }
+  double domain_height() const { return L_[2]; }  // m
   // Grain-level cells across the width along x (axis 0) or y (1).
   int lateral_cells(int axis) const;
   // The cell of lateral coordinate x among n of the given size: clamped with walls, wrapped when periodic.

@@ -229,7 +229,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
   if (kAll) idle_.assign(bodies_.size(), 0);
   auto moves = [&](std::size_t a) { return !idle_[a]; };
   auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || idle_[b]; };
-  if (reverse_version_ != candidates_version_) build_reverse_index();
+  lists_.update_reverse_index(par_);
   touch_.resize(bodies_.size());
 #pragma omp parallel reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
   {
@@ -268,7 +268,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
       if (C) C->setZero();
       const NeighbourList& nl = lists_[a];
       const std::uint8_t* touch = touch_[a].data();
-      const int* reverse = reverse_[a].data();
+      const int* reverse = lists_.reverse(a).data();
       for (std::size_t k = 0; k < nl.b.size(); ++k) {
         const std::size_t b = static_cast<std::size_t>(nl.b[k]);
         if (evaluates(a, b)) {
@@ -291,24 +291,6 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
     }
     threads_.add_busy(t0);
   }
-}
-
-// For each grain's candidate k, its own index in that candidate's list (-1: a is not among the
-// candidate's candidates), rebuilt whenever a candidate list changed.
-void System::build_reverse_index() {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
-  reverse_.resize(bodies_.size());
-#pragma omp parallel for schedule(dynamic, 16) if (par_)
-  for (std::ptrdiff_t g = 0; g < n; ++g) {
-    const auto& la = lists_[g].b;
-    reverse_[g].resize(la.size());
-    for (std::size_t k = 0; k < la.size(); ++k) {
-      const auto& lb = lists_[static_cast<std::size_t>(la[k])].b;
-      const auto it = std::lower_bound(lb.begin(), lb.end(), static_cast<int>(g));
-      reverse_[g][k] = it != lb.end() && *it == static_cast<int>(g) ? static_cast<int>(it - lb.begin()) : -1;
-    }
-  }
-  reverse_version_ = candidates_version_;
 }
 
 namespace {

@@ -34,12 +34,12 @@ void System::begin_flights() {
   for (std::size_t g = 0; g < bodies_.size(); ++g) {
     const Body& b = bodies_[g];
     if (b.asleep) continue;
-    v_max = std::max(v_max, b.v.norm() + poses_.omega_of(b).norm() * rotation_reach_);
+    v_max = std::max(v_max, b.v.norm() + poses_.omega_of(b).norm() * lists_.rotation_reach());
     a_max = std::max(a_max, force_[g].norm() / m_trans_);
   }
   const double span = flight_steps_ * dt_;
   flight_reach_ = 2 * (2 * v_max * span + a_max * span * span);
-  classify_ = flight_reach_ < 0.5 * skin_;
+  classify_ = flight_reach_ < 0.5 * lists_.skin();
 }
 
 bool System::near_walls(std::size_t g, double reach) const {

@@ -62,9 +62,11 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   if (memory_ && (static_cast<std::uint64_t>(case_.n_grains) >= kWallBase || tmpl_.spheres.size() >= (1u << 12)))
     throw std::runtime_error("friction or lubrication: at most " + std::to_string(kWallBase - 1) +
                              " grains of 4095 contact spheres each (contact keys)");
-  skin_ = case_.list_skin * tmpl_.max_sphere_radius;  // lists live while no grain moves skin/2
-  for (const auto& sp : tmpl_.spheres) rotation_reach_ = std::max(rotation_reach_, sp.pos.norm());
-  boundary_ = Boundary(case_.lateral == "periodic", case_.domain_m, 2.0 * tmpl_.bounding_radius + skin_);
+  const double skin = case_.list_skin * tmpl_.max_sphere_radius;  // lists live while no grain moves skin/2
+  double rotation_reach = 0;
+  for (const auto& sp : tmpl_.spheres) rotation_reach = std::max(rotation_reach, sp.pos.norm());
+  lists_.configure(skin, rotation_reach);
+  boundary_ = Boundary(case_.lateral == "periodic", case_.domain_m, 2.0 * tmpl_.bounding_radius + skin);
 }
 
 // The contact laws between grains and on walls (contact/): the same damping, each its own
@@ -84,11 +86,11 @@ void System::set_contact_laws() {
 
 void System::sphere_positions(std::size_t g, std::vector<Vector3d>& out) const { poses_.sphere_positions(bodies_[g], out); }
 
-void System::order_by_x() {
-  std::vector<double> key(bodies_.size());
-  for (std::size_t g = 0; g < bodies_.size(); ++g) key[g] = boundary_.wrapped_x(bodies_[g].x);
-  threads_.sort_by(key);
+ListScene System::list_scene() {
+  return {bodies_, poses_, tmpl_, boundary_, threads_, flying_, stats_.steps, point_grain_, par_};
 }
+
+void System::refresh_lists(bool all, double margin) { stats_.list_builds += lists_.refresh(list_scene(), all, margin); }
 
 int System::n_awake() const {
   int k = 0;
@@ -111,7 +113,7 @@ bool System::at_rest() const {
 
 std::vector<Vector3d> System::unbalanced_forces(std::vector<Vector3d>* torques, bool each_pair_once) {
   for (std::size_t g = 0; g < bodies_.size(); ++g) poses_.update_world(g, bodies_[g]);
-  refresh_lists(true);
+  refresh_lists(true, 0.0);
   std::vector<Vector3d> out(bodies_.size()), T(bodies_.size());
   double ovl = 0;
   std::int64_t nc = 0;
@@ -129,14 +131,8 @@ void System::reset_derived() {
   wake_flag_.assign(n, 0);
   force_.assign(n, Vector3d::Zero());
   torque_.assign(n, Vector3d::Zero());
-  lists_.assign(n, {});
-  ++candidates_version_;
-  x_ref_.assign(n, Vector3d::Zero());
+  lists_.reset(n);
   threads_.reset(n);
-  has_list_.assign(n, 0);
-  need_world_.assign(n, 0);
-  rebuilt_.assign(n, {});
-  cell_start_.clear();  // no grain-level list yet
   history_.reset(n);
   land_step_.assign(n, 0);
   flying_.assign(n, 0);

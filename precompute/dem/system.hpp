@@ -22,6 +22,7 @@
 #include "grain.hpp"
 #include "body.hpp"
 #include "liquid.hpp"
+#include "neighbour_lists.hpp"
 #include "poses.hpp"
 #include "springs.hpp"
 #include "threads.hpp"
@@ -95,7 +96,7 @@ class System {
   int n_awake() const;
   // Grains with a sphere pair within the neighbour-list reach of grain g (valid after
   // unbalanced_forces()).
-  std::vector<int> neighbours(std::size_t g) const;
+  std::vector<int> neighbours(std::size_t g) const { return lists_.neighbours(g); }
   double kinetic_energy() const;  // translational + rotational, J
 
   // Store every contact sphere's centre each step and test the stored centres, instead of placing
@@ -118,16 +119,9 @@ class System {
   static bool is_checkpoint(const std::string& path);  // starts with the checkpoint magic
 
  private:
-  void build_cells();
-  struct NeighbourList;
-  struct PairRef;
-  void find_candidates(std::size_t a, NeighbourList& out) const;
-  void build_pair(std::size_t a, int b, const Eigen::Vector3d& shift, PairRef& ref, std::vector<std::pair<int, int>>& ij) const;
-  // margin: the list must also hold through that much more closing (a flight boundary's reach).
-  bool pair_valid(std::size_t a, int b, const PairRef& ref, double margin = 0) const;
-  void rebuild_pairs(std::size_t a, const std::vector<int>& which);
-  void rebuild_grain_lists(bool all, double margin = 0);
-  void refresh_lists(bool all, double margin = 0);
+  ListScene list_scene();
+  // lists_ up to date; all: every grain's, from scratch; margin: see NeighbourLists::refresh.
+  void refresh_lists(bool all, double margin);
   void reset_derived();
   void set_contact_laws();
   // The contact forces of one candidate pair, seen from grain a: the force on a, the torques on
@@ -218,48 +212,11 @@ class System {
   std::vector<std::vector<PairForce>> pair_out_;  // scratch: per grain and candidate, step_forces' pairs
   std::vector<std::vector<std::uint8_t>> touch_;  // scratch: as pair_out_, its touch flags, dense
   ThreadPartition threads_;  // which grains each thread steps (threads.hpp)
-  void order_by_x();         // threads_ sorted by lateral position
   std::vector<std::uint8_t> idle_;                // scratch: per grain, asleep or flying this step
-  // Per grain and candidate: the grain's index in the candidate's list (-1: not in it), valid
-  // while reverse_version_ == candidates_version_ (which every change of a candidate list bumps).
-  std::vector<std::vector<int>> reverse_;
-  std::uint64_t candidates_version_ = 0, reverse_version_ = ~std::uint64_t{0};
-  void build_reverse_index();
   bool implicit_ = false;                          // implicit_dashpot
   std::vector<std::vector<PairDamp>> pair_damp_;   // scratch (implicit_): as pair_out_
   std::vector<Matrix6d> damp_;                     // scratch (implicit_): per grain, its dashpots' C
-  // Two levels of lists. Per grain, its candidate neighbours: grains whose centres were within
-  // 2 bounding radii + skin at the last grain-level build (x_ref_), valid while no centre has
-  // moved skin/2 relative to the mean. Per candidate pair, its sphere pairs closer than
-  // r_i + r_j + skin, valid while the pair's own relative motion since that pair was built
-  // (translation, and rotation times the rotation reach) stays under the skin: a pair at rest,
-  // or falling with its partner, keeps its list however far others move.
-  struct PairRef {
-    bool built = false;
-    // Both centres when the sphere pairs were found (b unshifted), and both orientations.
-    Eigen::Vector3d xa = Eigen::Vector3d::Zero(), xb = Eigen::Vector3d::Zero();
-    Eigen::Quaterniond qa = Eigen::Quaterniond::Identity(), qb = Eigen::Quaterniond::Identity();
-    // Multirate: no sphere pair of it can touch before this step (its evaluator found none within
-    // the reach at the last flight boundary), so its sphere tests are skipped until then.
-    std::int64_t far_until = 0;
-  };
-  // Per grain, CSR by candidate (sorted by b), sphere pairs sorted (i, j) within each: forces are
-  // summed in an order that no list build changes (restarts stay bit-for-bit).
-  struct NeighbourList {
-    std::vector<int> b, start;
-    std::vector<std::pair<int, int>> ij;
-    // Per candidate: the lattice vector that brings it to its image nearest grain a (lateral =
-    // periodic; zero with walls). Positions are never wrapped, so a list's images stay valid.
-    std::vector<Eigen::Vector3d> shift;
-    std::vector<PairRef> ref;
-  };
-  std::vector<NeighbourList> lists_;
-  std::vector<Eigen::Vector3d> x_ref_;   // centres at the last grain-level build
-  std::vector<std::uint8_t> has_list_;
-  std::vector<std::uint8_t> need_world_;  // scratch: grains whose every sphere a pair build reads
-  std::vector<std::vector<int>> rebuilt_;  // scratch: per grain, the candidates rebuilt this step
-  double rotation_reach_ = 0;             // largest sphere-centre distance from a grain's centre, m
-  double skin_ = 0;
+  NeighbourLists lists_;  // candidates and sphere pairs (neighbour_lists.hpp)
   static constexpr std::int64_t kParallelSpheres = 2048;  // awake spheres that pay for threads
   static constexpr int kMaxPairContacts = 256;             // touching sphere pairs buffered per grain pair
   bool par_ = true;
@@ -274,9 +231,6 @@ class System {
   std::vector<std::int64_t> land_step_;
   std::vector<std::uint8_t> flying_, near_, cut_short_;
   Boundary boundary_;  // walls or laterally periodic: cells, images, wall gaps
-  // Cell list of grain centres (cells: boundary_).
-  int cx_ = 0, cy_ = 0, cz_ = 0;
-  std::vector<int> cell_start_, cell_items_;
   Stats stats_;
   ContactHistory history_;  // contact memory (memory_): springs and impact damping (springs.hpp)
 };
