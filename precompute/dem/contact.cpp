@@ -47,12 +47,12 @@ template <bool kAll>
   };
   // A flight boundary: also whether any sphere pair is within the reach of the coming flight.
   // (The scan is compiled twice: the test in the loop costs the hot ordinary step ~10 %.)
-  const bool classify = !kAll && classify_;
+  const bool classify = !kAll && flight_.classify;
   bool near = false;
   auto scan = [&](auto at_boundary) {
     for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
       if constexpr (decltype(at_boundary)::value)
-        if (!near) near = within(e, flight_reach_);
+        if (!near) near = within(e, flight_.reach);
       if (overlaps(e)) add(e);
     }
   };
@@ -80,10 +80,10 @@ template <bool kAll>
     }
   }
   if (near) {
-    std::atomic_ref<std::uint8_t>(near_[a]).store(1, std::memory_order_relaxed);
-    std::atomic_ref<std::uint8_t>(near_[b]).store(1, std::memory_order_relaxed);
+    std::atomic_ref<std::uint8_t>(flight_.near[a]).store(1, std::memory_order_relaxed);
+    std::atomic_ref<std::uint8_t>(flight_.near[b]).store(1, std::memory_order_relaxed);
   } else if (classify && skip_far_pairs_ && !point_grain_) {
-    lists_[a].ref[k].far_until = stats_.steps + flight_steps_;  // only a's thread writes a's list
+    lists_[a].ref[k].far_until = stats_.steps + flight_.span_steps;  // only a's thread writes a's list
   }
   return n_touch;
 }
@@ -153,7 +153,7 @@ template <bool kAll>
     out.t_a += tr;
     out.t_b -= tr;
   }
-  if (memory_ && !kAll && (a_lo || B.asleep || flying_[b])) history_.written(a).push_back({key, a_lo ? xi : Vector3d(-xi), c.damping_ratio});
+  if (memory_ && !kAll && (a_lo || B.asleep || flight_.flying[b])) history_.written(a).push_back({key, a_lo ? xi : Vector3d(-xi), c.damping_ratio});
   max_overlap = std::max(max_overlap, delta / std::min(ri, rj));
   ++n_contacts;
   // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
@@ -176,7 +176,7 @@ template <bool kAll>
   if (!kAll && nl.ref[k].far_until == stats_.steps && stats_.steps > 0)
     std::atomic_ref<std::int64_t>(stats_.far_pairs_found_touching).fetch_add(1, std::memory_order_relaxed);
   // A flier touched before its flight ends: it lands at the next step (the reach bound failed).
-  if (!kAll && flying_[b]) std::atomic_ref<std::uint8_t>(cut_short_[b]).store(1, std::memory_order_relaxed);
+  if (!kAll && flight_.flying[b]) std::atomic_ref<std::uint8_t>(flight_.cut_short[b]).store(1, std::memory_order_relaxed);
   out.touch = true;
   out.f.setZero();
   out.t_a.setZero();
@@ -201,7 +201,7 @@ template <bool kAll>
 
 template <bool kAll>
 void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, std::int64_t& n_contacts, Matrix6d* damp) {
-  F = Vector3d(0, 0, -liquid_.buoyant_weight);
+  F = Vector3d(0, 0, -fluid_.liquid.buoyant_weight);
   T = Vector3d::Zero();
   if (damp) damp->setZero();
   PairForce pf;
@@ -262,7 +262,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
       if (!moves(a)) continue;
       Vector3d& F = F_out[a];
       Vector3d& T = T_out[a];
-      F = Vector3d(0, 0, -liquid_.buoyant_weight);
+      F = Vector3d(0, 0, -fluid_.liquid.buoyant_weight);
       T = Vector3d::Zero();
       Matrix6d* C = implicit ? &damp_[a] : nullptr;
       if (C) C->setZero();

@@ -28,18 +28,16 @@ double psi(double z) { return z > 1e-4 ? (z + std::expm1(-z)) / (z * z) : 0.5 - 
 // buoyant weight's). Lists must hold through the reach too (refresh_lists' margin), so a pair
 // not in them cannot come within it either. A reach beyond half the skin flies nothing.
 void System::begin_flights() {
-  classify_ = false;
-  if (flight_steps_ == 1 || stats_.steps % flight_steps_ != 0) return;
-  double v_max = 0, a_max = liquid_.buoyant_weight / m_trans_;
+  flight_.classify = false;
+  if (!flight_.boundary(stats_.steps)) return;
+  double v_max = 0, a_max = fluid_.liquid.buoyant_weight / m_trans_;
   for (std::size_t g = 0; g < bodies_.size(); ++g) {
     const Body& b = bodies_[g];
     if (b.asleep) continue;
     v_max = std::max(v_max, b.v.norm() + poses_.omega_of(b).norm() * lists_.rotation_reach());
     a_max = std::max(a_max, force_[g].norm() / m_trans_);
   }
-  const double span = flight_steps_ * dt_;
-  flight_reach_ = 2 * (2 * v_max * span + a_max * span * span);
-  classify_ = flight_reach_ < 0.5 * lists_.skin();
+  flight_.begin(v_max, a_max, dt_, lists_.skin());
 }
 
 bool System::near_walls(std::size_t g, double reach) const {
@@ -64,21 +62,9 @@ bool System::near_walls(std::size_t g, double reach) const {
 void System::fly(std::size_t g, const Vector3d& F, double span) {
   Body& b = bodies_[g];
   const double I = inertia_.mean();
-  double m = mass_, beta = 0, beta_r = 0;
-  Vector3d u = Vector3d::Zero();
-  if (liquid_.on) {
-    m = liquid_.translational_mass;
-    double eps = 1;
-    if (case_.hindered) {
-      eps = slabs_.voidage(b.x.z());
-      u.z() = slabs_.liquid_velocity(b.x.z());
-    }
-    beta = drag_.beta((u - b.v).norm(), eps);
-    beta_r = liquid_.rotational_drag;
-  } else if (case_.drag_time_s > 0) {
-    beta = m / case_.drag_time_s;
-    beta_r = I / case_.drag_time_s;
-  }
+  const FluidTerms t = fluid_.terms(b);
+  const double m = t.mass, beta = t.beta, beta_r = t.beta_r;
+  const Vector3d& u = t.u;
   const double z = beta * span / m, zr = beta_r * span / I;
   const Vector3d c = (F + beta * u) / m;
   b.x += b.v * (span * phi(z)) + c * (span * span * psi(z));

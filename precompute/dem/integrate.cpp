@@ -22,12 +22,9 @@ void System::step() {
   // candidate of every grain) and the liquid's slab inputs (the positions and velocities at the
   // step's start), written by the thread that owns the grain: read serially, every grain's state
   // would cross to the main thread's core each step. This pass threads as the last step did.
-  const bool hindered = liquid_.on && case_.hindered;
+  const bool hindered = fluid_.hindered;
   idle_.resize(bodies_.size());
-  if (hindered) {
-    slab_z_.resize(bodies_.size());
-    slab_vz_.resize(bodies_.size());
-  }
+  if (hindered) fluid_.prepare(bodies_.size());
   int n_flying = 0, n_awake = 0;
 #pragma omp parallel reduction(+ : n_flying, n_awake) if (par_)
   {
@@ -35,14 +32,11 @@ void System::step() {
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
       const std::size_t g = static_cast<std::size_t>(threads_.grain(i));
       const Body& b = bodies_[g];
-      flying_[g] = flying(g);
-      n_flying += flying_[g];
+      flight_.flying[g] = flying(g);
+      n_flying += flight_.flying[g];
       n_awake += !b.asleep;
-      idle_[g] = b.asleep || flying_[g];
-      if (hindered) {
-        slab_z_[g] = b.x.z();
-        slab_vz_[g] = b.v.z();
-      }
+      idle_[g] = b.asleep || flight_.flying[g];
+      if (hindered) fluid_.record(g, b);
     }
   }
   // A fork/join costs microseconds, and far more when cores are shared: below a few thousand
@@ -56,14 +50,14 @@ void System::step() {
     const double t0 = omp_get_wtime();
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
       const std::ptrdiff_t g = threads_.grain(i);
-      if (!bodies_[g].asleep && !flying_[g]) {
+      if (!bodies_[g].asleep && !flight_.flying[g]) {
         if (move_every_sphere_ || point_grain_) poses_.update_world(static_cast<std::size_t>(g), bodies_[g]);
         else poses_.update_pose(static_cast<std::size_t>(g), bodies_[g]);  // pair_force places the spheres it tests
       }
     }
     threads_.add_busy(t0);
   }
-  refresh_lists(false, classify_ ? flight_reach_ : 0.0);
+  refresh_lists(false, flight_.classify ? flight_.reach : 0.0);
   double max_ovl = stats_.max_overlap_frac;
   std::int64_t contacts = 0;
   if (implicit_) damp_.resize(bodies_.size());
@@ -91,15 +85,15 @@ void System::step() {
                              std::to_string(case_.max_overlap_fraction) +
                              "): contacts too soft or time step too large; raise kn_n_m or lower dt_fraction");
   const double decay = case_.drag_time_s > 0 ? std::exp(-dt_ / case_.drag_time_s) : 1.0;
-  const double weight = liquid_.buoyant_weight;
+  const double weight = fluid_.liquid.buoyant_weight;
   if (hindered) {
     // The liquid's voidage and velocity from this step's grain positions and velocities.
-    slabs_.build(slab_z_, slab_vz_, tmpl_.volume, case_.domain_m[0] * case_.domain_m[1], case_.slab_height_d * case_.d_env_m);
+    fluid_.build_slabs();
   }
   const double Rb = tmpl_.bounding_radius;
   int bad = -1;
   grain_ke_.resize(bodies_.size());
-  const double span = flight_steps_ * dt_;
+  const double span = flight_.span_steps * dt_;
 #pragma omp parallel if (par_)
   {
     const auto [lo, hi] = threads_.owned_range();
@@ -107,16 +101,16 @@ void System::step() {
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
       const std::ptrdiff_t g = threads_.grain(i);
       Body& b = bodies_[g];
-      if (b.asleep || flying_[g]) {
+      if (b.asleep || flight_.flying[g]) {
         if (b.asleep) grain_ke_[g] = 0;  // a sleeper holds none (the sum below reads every grain)
         continue;
       }
       // Nothing can touch a free grain before the next boundary: it flies there in one step.
-      const bool flies = classify_ && !near_[g] && !near_walls(static_cast<std::size_t>(g), flight_reach_);
+      const bool flies = flight_.classify && !flight_.near[g] && !near_walls(static_cast<std::size_t>(g), flight_.reach);
       if (flies) {
         fly(static_cast<std::size_t>(g), force_[g], span);
-        land_step_[g] = stats_.steps + flight_steps_;
-      } else if (liquid_.on) {
+        flight_.land_step[g] = stats_.steps + flight_.span_steps;
+      } else if (fluid_.liquid.on) {
         liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
       } else if (damped(static_cast<std::size_t>(g))) {
         Vector3d dv, dL;
@@ -158,16 +152,7 @@ void System::step() {
   if (bad >= 0)
     throw std::runtime_error("numerical blow-up: grain " + std::to_string(bad) + " has a non-finite state at step " +
                              std::to_string(stats_.steps));
-  if (flight_steps_ > 1)
-    for (std::ptrdiff_t g = 0; g < n; ++g) {
-      if (classify_ && land_step_[g] > stats_.steps) ++stats_.flights;
-      near_[g] = 0;
-      if (cut_short_[g]) {
-        cut_short_[g] = 0;
-        land_step_[g] = stats_.steps + 1;
-        ++stats_.flights_cut_short;
-      }
-    }
+  if (flight_.span_steps > 1) flight_.end_step(stats_.steps, stats_.flights, stats_.flights_cut_short);
   for (std::ptrdiff_t g = 0; g < n; ++g)
     if (wake_flag_[g]) {
       wake_flag_[g] = 0;
@@ -193,18 +178,12 @@ void System::step() {
 // symplectic Euler of the dry model when beta -> 0. m includes the added mass.
 void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
   Body& b = bodies_[g];
-  const double m = liquid_.translational_mass;
-  Vector3d u = Vector3d::Zero();
-  double eps = 1;
-  if (case_.hindered) {
-    eps = slabs_.voidage(b.x.z());
-    u.z() = slabs_.liquid_velocity(b.x.z());
-  }
-  const Vector3d slip = u - b.v;
-  const double beta = drag_.beta(slip.norm(), eps);
+  const FluidTerms t = fluid_.terms(b);
+  const double m = t.mass, beta = t.beta;
+  const Vector3d slip = t.u - b.v;
   const auto phi = relaxation_weight;
   // Stokes torque -pi mu d^3 omega on the equivalent sphere, exact for the mean moment of inertia.
-  const double I = inertia_.mean(), beta_r = liquid_.rotational_drag;
+  const double I = inertia_.mean(), beta_r = t.beta_r;
   if (damped(g)) {
     Vector3d dv, dL;
     implicit_damped_change(g, F + beta * slip, T - beta_r * poses_.omega[g], m, phi(beta * dt_ / m), phi(beta_r * dt_ / I), dv, dL);

@@ -29,15 +29,15 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   if (isotropic_) inertia_.setConstant(inertia_.mean());
   point_grain_ = tmpl_.spheres.size() == 1 && tmpl_.spheres[0].pos.squaredNorm() == 0 && tmpl_.clusters.size() == 1 &&
                  tmpl_.clusters[0].centre.squaredNorm() == 0;
-  liquid_ = make_liquid(case_, tmpl_.volume);
+  fluid_.liquid = make_liquid(case_, tmpl_.volume);
   // Density scaling: every inertia the forces accelerate, not the forces (weight and buoyancy
-  // stay in liquid_.buoyant_weight, the drag and the impact Stokes number of the wet
+  // stay in fluid_.liquid.buoyant_weight, the drag and the impact Stokes number of the wet
   // restitution stay on the physical grain).
   mass_ *= case_.inertia_scale;
   inertia_ *= case_.inertia_scale;
   poses_.configure(tmpl_, inertia_, isotropic_, point_grain_);
-  liquid_.translational_mass *= case_.inertia_scale;
-  m_trans_ = liquid_.translational_mass;  // = mass_ without a liquid
+  fluid_.liquid.translational_mass *= case_.inertia_scale;
+  m_trans_ = fluid_.liquid.translational_mass;  // = mass_ without a liquid
   // A contact at lever arm R sees the mass 1 / (1/m + R^2/I): a tip contact of a dendrite sees
   // a fraction of the grain mass, so the step is set by it.
   const double lever = tmpl_.bounding_radius;
@@ -54,9 +54,16 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
     throw std::runtime_error("dt_s = " + std::to_string(case_.dt_s) + " s exceeds half the shortest contact time (" +
                              std::to_string(tc) + " s): lower dt_s (at most " + std::to_string(0.5 * tc) +
                              " s) or use dt_fraction");
-  flight_steps_ = case_.free_flight_steps;
+  flight_.span_steps = case_.free_flight_steps;
   implicit_ = case_.implicit_dashpot;
-  if (liquid_.on) drag_ = DragModel{drag_law_from(case_.drag_law), case_.hindered, liquid_.rho_f, liquid_.mu, liquid_.d};
+  if (fluid_.liquid.on) fluid_.drag = DragModel{drag_law_from(case_.drag_law), case_.hindered, fluid_.liquid.rho_f, fluid_.liquid.mu, fluid_.liquid.d};
+  fluid_.hindered = fluid_.liquid.on && case_.hindered;
+  fluid_.drag_time_s = case_.drag_time_s;
+  fluid_.dry_mass = mass_;
+  fluid_.mean_inertia = inertia_.mean();
+  fluid_.grain_volume = tmpl_.volume;
+  fluid_.floor_area = case_.domain_m[0] * case_.domain_m[1];
+  fluid_.slab_height = case_.slab_height_d * case_.d_env_m;
   set_contact_laws();
   memory_ = case_.friction > 0 || case_.wall_friction > 0 || grain_contact_.damping.wet;
   if (memory_ && (static_cast<std::uint64_t>(case_.n_grains) >= kWallBase || tmpl_.spheres.size() >= (1u << 12)))
@@ -74,10 +81,10 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
 // holds at every contact.
 void System::set_contact_laws() {
   contact::ContactDamping damping(case_.restitution);
-  if (liquid_.on && case_.lubrication == "legendre") {
+  if (fluid_.liquid.on && case_.lubrication == "legendre") {
     damping.wet = true;
-    damping.rho_s = liquid_.rho_s, damping.rho_f = liquid_.rho_f, damping.added_mass_coefficient = liquid_.added_mass_coefficient;
-    damping.d = liquid_.d, damping.mu = liquid_.mu;
+    damping.rho_s = fluid_.liquid.rho_s, damping.rho_f = fluid_.liquid.rho_f, damping.added_mass_coefficient = fluid_.liquid.added_mass_coefficient;
+    damping.d = fluid_.liquid.d, damping.mu = fluid_.liquid.mu;
   }
   const contact::RollingResistance rolling{case_.rolling_friction, dt_, inertia_.minCoeff()};
   grain_contact_ = {kn_, case_.tangential_stiffness_ratio * kn_, case_.friction, case_.dashpot_tension, dt_, damping, rolling};
@@ -87,7 +94,7 @@ void System::set_contact_laws() {
 void System::sphere_positions(std::size_t g, std::vector<Vector3d>& out) const { poses_.sphere_positions(bodies_[g], out); }
 
 ListScene System::list_scene() {
-  return {bodies_, poses_, tmpl_, boundary_, threads_, flying_, stats_.steps, point_grain_, par_};
+  return {bodies_, poses_, tmpl_, boundary_, threads_, flight_.flying, stats_.steps, point_grain_, par_};
 }
 
 void System::refresh_lists(bool all, double margin) { stats_.list_builds += lists_.refresh(list_scene(), all, margin); }
@@ -134,10 +141,7 @@ void System::reset_derived() {
   lists_.reset(n);
   threads_.reset(n);
   history_.reset(n);
-  land_step_.assign(n, 0);
-  flying_.assign(n, 0);
-  near_.assign(n, 0);
-  cut_short_.assign(n, 0);
+  flight_.reset(n);
 }
 
 }  // namespace grainpack::dem

@@ -21,39 +21,19 @@
 #include "drag.hpp"
 #include "grain.hpp"
 #include "body.hpp"
+#include "flight.hpp"
+#include "fluid.hpp"
 #include "liquid.hpp"
+#include "motion.hpp"
 #include "neighbour_lists.hpp"
 #include "poses.hpp"
 #include "springs.hpp"
+#include "stats.hpp"
 #include "threads.hpp"
 
 namespace grainpack::dem {
 
 
-// phi(z) = (1 - e^-z) / z: the weight of a relaxation over one step of z relaxation times (the
-// exact drag step's, and a free flight's velocity).
-inline double relaxation_weight(double z) { return z > 1e-8 ? -std::expm1(-z) / z : 1.0 - 0.5 * z; }
-// q turned by `angle` about the direction of w (left as it is for angle 0).
-inline void turn(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double angle) {
-  if (angle > 0) q = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / w.norm())) * q).normalized();
-}
-
-struct Stats {
-  std::int64_t steps = 0;
-  double time = 0;              // simulated, s
-  double max_overlap_frac = 0;  // largest overlap / sphere radius seen
-  std::int64_t wakeups = 0;
-  std::int64_t contact_evals = 0;  // sphere-pair contact tests that found an overlap
-  std::int64_t list_builds = 0;    // grain-level neighbour-list rebuilds, over restarts
-  double wall_s = 0;               // wall time of the run up to the last save, over restarts
-  // Multirate (free_flight_steps > 1), this process only (not in checkpoints): flights flown, and
-  // flights cut short because a grain touched the flier before it was due (0 when the reach
-  // bound holds).
-  std::int64_t flights = 0;
-  std::int64_t flights_cut_short = 0;
-  std::int64_t far_pairs_found_touching = 0;  // skipped pairs touching when next tested (0 when it holds)
-  std::int64_t threaded_steps = 0;            // steps whose loops ran on the threads (this process only)
-};
 
 class System {
  public:
@@ -68,10 +48,10 @@ class System {
   bool at_rest() const;
   // Every grain at the same simulated time: no free flight under way (always, with
   // free_flight_steps = 1). Checkpoints, stop tests and measurements are taken only then.
-  bool synchronous() const { return flight_steps_ == 1 || stats_.steps % flight_steps_ == 0; }
+  bool synchronous() const { return flight_.synchronous(stats_.steps); }
   // Grain g is flying: it moved through the current flight at its start and sits out the
   // steps until the flight ends.
-  bool flying(std::size_t g) const { return land_step_[g] > stats_.steps; }
+  bool flying(std::size_t g) const { return flight_.flying_at(g, stats_.steps); }
 
   // Resultant force on each grain from all its contacts plus gravity, with every grain treated as
   // awake (used for the final equilibrium check and by tests). Units N. torques: also the
@@ -84,9 +64,9 @@ class System {
   const GrainTemplate& grain() const { return tmpl_; }
   double mass() const { return mass_; }
   // Weight less buoyancy (the dry weight without a liquid), N: what a resting grain's contacts carry.
-  double buoyant_weight() const { return liquid_.buoyant_weight; }
-  const Liquid& liquid() const { return liquid_; }
-  const SlabField& slabs() const { return slabs_; }
+  double buoyant_weight() const { return fluid_.liquid.buoyant_weight; }
+  const Liquid& liquid() const { return fluid_.liquid; }
+  const SlabField& slabs() const { return fluid_.slabs; }
   double dt() const { return dt_; }
   std::vector<Body>& bodies() { return bodies_; }
   const std::vector<Body>& bodies() const { return bodies_; }
@@ -199,10 +179,7 @@ class System {
   bool point_grain_ = false; // one sphere at the centre: orientation never matters
   std::vector<double> grain_ke_;  // per grain, after the last step (scratch)
   double step_ke_ = -1;           // the last step's kinetic energy, J (< 0: no step yet)
-  Liquid liquid_;            // buoyancy, added mass (off: dry weight, grain mass)
-  DragModel drag_;
-  SlabField slabs_;          // collective settling: voidage and liquid velocity by height
-  std::vector<double> slab_z_, slab_vz_;  // scratch for slabs_
+  FluidCoupling fluid_;  // liquid, drag, collective settling (fluid.hpp)
   // Per-contact memory (tangential spring, impact damping): friction, wall friction or lubrication.
   bool memory_ = false;
   std::vector<Body> bodies_;
@@ -222,14 +199,7 @@ class System {
   bool par_ = true;
   bool move_every_sphere_ = false;
   bool skip_far_pairs_ = true;
-  // Multirate: flights last flight_steps_ steps; per grain, the step at which its flight ends
-  // (not flying when <= the step count); near_: something can touch the grain within the
-  // coming flight (written by the boundary step's force pass); cut_short_: a flier was touched.
-  int flight_steps_ = 1;
-  bool classify_ = false;     // this step is a flight boundary and flights are flown
-  double flight_reach_ = 0;   // m: the boundary step's reach (twice the bound on any closing)
-  std::vector<std::int64_t> land_step_;
-  std::vector<std::uint8_t> flying_, near_, cut_short_;
+  FlightSchedule flight_;  // multirate: who flies until when (flight.hpp)
   Boundary boundary_;  // walls or laterally periodic: cells, images, wall gaps
   Stats stats_;
   ContactHistory history_;  // contact memory (memory_): springs and impact damping (springs.hpp)
