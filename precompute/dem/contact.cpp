@@ -22,6 +22,14 @@ using contact::ContactModel;
 
 }  // namespace
 
+// Spheres are tested at their stored centres (a point grain's, or move_every_sphere), else placed
+// from the poses: the numbers update_world stores (x + R p), placed where a listed pair needs
+// them rather than every listed sphere of every grain each step.
+[[gnu::always_inline]] inline bool System::spheres_stored() const { return point_grain_ || move_every_sphere_; }
+[[gnu::always_inline]] inline Vector3d System::sphere_centre(std::size_t g, int i) const {
+  return spheres_stored() ? poses_.spheres[g][i] : Vector3d(bodies_[g].x + poses_.rot[g] * tmpl_.spheres[i].pos);
+}
+
 // The touching sphere pairs of candidate k of grain a, into `touching` (their list entries, up
 // to kMaxPairContacts; the count returned may exceed it). At a flight boundary it also marks the
 // pair near (some sphere pair within the flight's reach) or far until the next boundary.

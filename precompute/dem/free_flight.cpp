@@ -4,6 +4,8 @@
 // between. A settling suspension is mostly such grains; the contact step stays where contacts are.
 #include "system.hpp"
 
+#include "motion.hpp"
+
 #include <algorithm>
 #include <cmath>
 

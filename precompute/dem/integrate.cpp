@@ -2,6 +2,8 @@
 // DEM time step: forces, overlap guard, the dry or the liquid integrator, sleeping and waking.
 #include "system.hpp"
 
+#include "motion.hpp"
+
 #include <omp.h>
 
 #include <cmath>
@@ -16,12 +18,28 @@ using Eigen::Vector3d;
 }  // namespace
 
 
+// The order of a step: flags, poses, lists, contact forces, the integration of every grain,
+// then waking and the step's sums. Each phase is a loop over the threads' ranges (threads.hpp).
 void System::step() {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
-  // Each grain's flags for the step (fliers sit it out; idle_: asleep or flying, read for every
-  // candidate of every grain) and the liquid's slab inputs (the positions and velocities at the
-  // step's start), written by the thread that owns the grain: read serially, every grain's state
-  // would cross to the main thread's core each step. This pass threads as the last step did.
+  const std::int64_t n_moving = mark_idle();
+  // A fork/join costs microseconds, and far more when cores are shared: below a few thousand
+  // awake contact spheres the step runs on one thread.
+  par_ = n_moving * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
+  stats_.threaded_steps += par_;
+  begin_flights();
+  update_poses();
+  refresh_lists(false, flight_.classify ? flight_.reach : 0.0);
+  contact_forces();
+  advance_grains();
+  finish_step();
+}
+
+// Each grain's flags for the step (fliers sit it out; idle_: asleep or flying, read for every
+// candidate of every grain) and the liquid's slab inputs (the positions and velocities at the
+// step's start), written by the thread that owns the grain: read serially, every grain's state
+// would cross to the main thread's core each step. This pass threads as the last step did.
+// Returns the grains that move this step (awake, not flying).
+std::int64_t System::mark_idle() {
   const bool hindered = fluid_.hindered;
   idle_.resize(bodies_.size());
   if (hindered) fluid_.prepare(bodies_.size());
@@ -39,11 +57,11 @@ void System::step() {
       if (hindered) fluid_.record(g, b);
     }
   }
-  // A fork/join costs microseconds, and far more when cores are shared: below a few thousand
-  // awake contact spheres the step runs on one thread.
-  par_ = static_cast<std::int64_t>(n_awake - n_flying) * static_cast<std::int64_t>(tmpl_.spheres.size()) >= kParallelSpheres;
-  stats_.threaded_steps += par_;
-  begin_flights();
+  return n_awake - n_flying;
+}
+
+// Every moving grain's pose at the step's start (and its spheres where they are stored).
+void System::update_poses() {
 #pragma omp parallel if (par_)
   {
     const auto [lo, hi] = threads_.owned_range();
@@ -57,7 +75,11 @@ void System::step() {
     }
     threads_.add_busy(t0);
   }
-  refresh_lists(false, flight_.classify ? flight_.reach : 0.0);
+}
+
+// Every awake grain's contact force and torque (and dashpot matrix), the contact history merged,
+// and the overlap guard.
+void System::contact_forces() {
   double max_ovl = stats_.max_overlap_frac;
   std::int64_t contacts = 0;
   if (implicit_) damp_.resize(bodies_.size());
@@ -84,67 +106,28 @@ void System::step() {
     throw std::runtime_error("overlap reached " + std::to_string(max_ovl) + " of a sphere radius (limit " +
                              std::to_string(case_.max_overlap_fraction) +
                              "): contacts too soft or time step too large; raise kn_n_m or lower dt_fraction");
+}
+
+// Every moving grain advanced over the step (or flown to the next flight boundary).
+void System::advance_grains() {
   const double decay = case_.drag_time_s > 0 ? std::exp(-dt_ / case_.drag_time_s) : 1.0;
-  const double weight = fluid_.liquid.buoyant_weight;
-  if (hindered) {
-    // The liquid's voidage and velocity from this step's grain positions and velocities.
-    fluid_.build_slabs();
-  }
-  const double Rb = tmpl_.bounding_radius;
+  // The liquid's voidage and velocity from this step's grain positions and velocities.
+  if (fluid_.hindered) fluid_.build_slabs();
   int bad = -1;
   grain_ke_.resize(bodies_.size());
-  const double span = flight_.span_steps * dt_;
 #pragma omp parallel if (par_)
   {
     const auto [lo, hi] = threads_.owned_range();
     const double t0 = omp_get_wtime();
     for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const std::ptrdiff_t g = threads_.grain(i);
-      Body& b = bodies_[g];
-      if (b.asleep || flight_.flying[g]) {
-        if (b.asleep) grain_ke_[g] = 0;  // a sleeper holds none (the sum below reads every grain)
+      const std::size_t g = static_cast<std::size_t>(threads_.grain(i));
+      if (bodies_[g].asleep || flight_.flying[g]) {
+        if (bodies_[g].asleep) grain_ke_[g] = 0;  // a sleeper holds none (the sum reads every grain)
         continue;
       }
-      // Nothing can touch a free grain before the next boundary: it flies there in one step.
-      const bool flies = flight_.classify && !flight_.near[g] && !near_walls(static_cast<std::size_t>(g), flight_.reach);
-      if (flies) {
-        fly(static_cast<std::size_t>(g), force_[g], span);
-        flight_.land_step[g] = stats_.steps + flight_.span_steps;
-      } else if (fluid_.liquid.on) {
-        liquid_step(static_cast<std::size_t>(g), force_[g], torque_[g]);
-      } else if (damped(static_cast<std::size_t>(g))) {
-        Vector3d dv, dL;
-        implicit_damped_change(static_cast<std::size_t>(g), force_[g], torque_[g], mass_, 1.0, 1.0, dv, dL);
-        b.v = (b.v + dv) * decay;
-        b.x += b.v * dt_;
-        b.L = (b.L + dL) * decay;
-      } else {
-        // Symplectic Euler, with the background drag applied as an exact exponential decay.
-        b.v = (b.v + force_[g] * (dt_ / mass_)) * decay;
-        b.x += b.v * dt_;
-        b.L = (b.L + torque_[g] * dt_) * decay;
-      }
-      const Vector3d w = poses_.omega_of(b);
-      // A sphere's orientation is never used; a flier turned in its flight.
-      if (!flies && !point_grain_) turn(b.q, w, w.norm() * dt_);
-      grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(w);
-      if (!b.x.allFinite() || !b.v.allFinite() || !b.L.allFinite()) {
+      if (!advance_grain(g, decay)) {
 #pragma omp critical
         bad = static_cast<int>(g);
-      }
-      if (flies) {
-        b.calm_steps = 0;
-      } else if (case_.sleep) {
-        const bool calm = b.v.norm() < case_.sleep_speed_m_s && w.norm() * Rb < case_.sleep_speed_m_s &&
-                          force_[g].norm() < case_.sleep_force_fraction * weight;
-        b.calm_steps = calm ? b.calm_steps + 1 : 0;
-        if (b.calm_steps >= case_.sleep_steps) {
-          b.asleep = 1;
-          b.v.setZero();
-          b.L.setZero();
-          grain_ke_[g] = 0;
-          poses_.update_world(static_cast<std::size_t>(g), bodies_[g]);  // a sleeper's cached spheres are where it rests
-        }
       }
     }
     threads_.add_busy(t0);
@@ -152,6 +135,51 @@ void System::step() {
   if (bad >= 0)
     throw std::runtime_error("numerical blow-up: grain " + std::to_string(bad) + " has a non-finite state at step " +
                              std::to_string(stats_.steps));
+}
+
+// Grain g's step: flown, or integrated in the liquid or dry (decay: the dry background drag's
+// factor over the step), then its kinetic energy and sleep. False where its state is not finite.
+bool System::advance_grain(std::size_t g, double decay) {
+  Body& b = bodies_[g];
+  // Nothing can touch a free grain before the next boundary: it flies there in one step.
+  const bool flies = flight_.classify && !flight_.near[g] && !near_walls(g, flight_.reach);
+  if (flies) {
+    fly(g, force_[g], flight_.span_steps * dt_);
+    flight_.land_step[g] = stats_.steps + flight_.span_steps;
+  } else if (fluid_.liquid.on) {
+    liquid_step(g, force_[g], torque_[g]);
+  } else if (damped(g)) {
+    Vector3d dv, dL;
+    implicit_damped_change(g, force_[g], torque_[g], mass_, 1.0, 1.0, dv, dL);
+    b.v = (b.v + dv) * decay;
+    b.x += b.v * dt_;
+    b.L = (b.L + dL) * decay;
+  } else {
+    // Symplectic Euler, with the background drag applied as an exact exponential decay.
+    b.v = (b.v + force_[g] * (dt_ / mass_)) * decay;
+    b.x += b.v * dt_;
+    b.L = (b.L + torque_[g] * dt_) * decay;
+  }
+  const Vector3d w = poses_.omega_of(b);
+  // A sphere's orientation is never used; a flier turned in its flight.
+  if (!flies && !point_grain_) turn(b.q, w, w.norm() * dt_);
+  grain_ke_[g] = 0.5 * mass_ * b.v.squaredNorm() + 0.5 * b.L.dot(w);
+  const bool finite = b.x.allFinite() && b.v.allFinite() && b.L.allFinite();
+  if (flies) {
+    b.calm_steps = 0;
+  } else if (sleep_.on && sleep_.falls_asleep(b, w, tmpl_.bounding_radius, force_[g], fluid_.liquid.buoyant_weight)) {
+    b.asleep = 1;
+    b.v.setZero();
+    b.L.setZero();
+    grain_ke_[g] = 0;
+    poses_.update_world(g, b);  // a sleeper's cached spheres are where it rests
+  }
+  return finite;
+}
+
+// Flights ended, sleepers hit in the step woken, the step's kinetic energy, the threads' balance.
+void System::finish_step() {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bodies_.size());
   if (flight_.span_steps > 1) flight_.end_step(stats_.steps, stats_.flights, stats_.flights_cut_short);
   for (std::ptrdiff_t g = 0; g < n; ++g)
     if (wake_flag_[g]) {

@@ -56,6 +56,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
                              " s) or use dt_fraction");
   flight_.span_steps = case_.free_flight_steps;
   implicit_ = case_.implicit_dashpot;
+  sleep_ = {case_.sleep, case_.sleep_speed_m_s, case_.sleep_force_fraction, case_.sleep_steps};
   if (fluid_.liquid.on) fluid_.drag = DragModel{drag_law_from(case_.drag_law), case_.hindered, fluid_.liquid.rho_f, fluid_.liquid.mu, fluid_.liquid.d};
   fluid_.hindered = fluid_.liquid.on && case_.hindered;
   fluid_.drag_time_s = case_.drag_time_s;
