@@ -7,6 +7,7 @@
 #include <string>
 
 #include "case_file.hpp"
+#include "resolve.hpp"
 
 #include "planted_faults.hpp"  // empty unless GP_FUZZ_PLANTED_FAULTS
 

@@ -28,7 +28,7 @@ void cmd_shape(const Case& c) {
   std::printf("%s\nspheres=%zu sphere_radius_max=%.6g m bounding_radius=%.6g m\nvolume=%.6g m3 d_env=%.6g m l_env=%.6g m chi=%.6f psi=%.6f\ninertia/mass=%.6g %.6g %.6g m2\n",
               t.description.c_str(), t.spheres.size(), t.max_sphere_radius, t.bounding_radius, t.volume, t.d_env,
               t.l_env, t.chi, t.psi, t.inertia_per_mass.x(), t.inertia_per_mass.y(), t.inertia_per_mass.z());
-  if (c.shape == "dendrite") {
+  if (c.shape == grainpack::dem::Shape::dendrite) {
     // How far the contact shape differs from the envelope whose volume enters g (Eq. 10).
     const double theta = c.theta_deg * std::numbers::pi / 180;
     const double r = t.max_sphere_radius, protrusion = (1 - t.sphere_inset) * r;
@@ -44,7 +44,7 @@ void cmd_shape(const Case& c) {
 // sweep generator needs to scale a case's numerical inputs to its Stokes number).
 void cmd_groups(const Case& c) {
   if (!grainpack::dem::has_liquid(c)) throw std::runtime_error("the case has no liquid (fluid = none): no groups");
-  const auto gr = grainpack::dem::case_groups(c);
+  const auto& gr = c.groups;
   const double volume = std::numbers::pi / 6 * c.d_env_m * c.d_env_m * c.d_env_m;  // envelope, m3
   std::printf("stokes_number = %.10g\ndensity_ratio = %.10g\nreynolds = %.10g\nv_sed_m_s = %.10g\nv_sed_from = %s\n"
               "fluid_density_kg_m3 = %.10g\nfluid_viscosity_pa_s = %.10g\nbuoyant_weight_n = %.10g\n",
@@ -101,7 +101,7 @@ int cmd_measure(Case c, const std::string& file, const std::vector<double>& omeg
     sys.load(file);
     const auto centres = grainpack::dem::centres_of(sys);
     const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed),
-                                                  c.lateral == "periodic");
+                                                  c.lateral == grainpack::dem::Lateral::periodic);
     std::printf("t_sim=%.4f s steps=%lld awake=%d/%zu KE=%.3g J g_omega=%.4f se=%.4f cells=%d\n", sys.stats().time,
                 (long long)sys.stats().steps, sys.n_awake(), centres.size(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells);
     return 0;

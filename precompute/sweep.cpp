@@ -198,7 +198,7 @@ dem::Case case_of(const Sweep& s, const Job& j) {
 // With a liquid, St is Eq. 9 on the case's own grain and fluid (the groups every result records),
 // not the background drag's.
 double st_of(const dem::Case& c) {
-  if (dem::has_liquid(c)) return dem::case_groups(c).stokes;
+  if (dem::has_liquid(c)) return c.groups.stokes;
   return 2.0 * c.gravity_m_s2 * c.drag_time_s * c.drag_time_s / c.d_env_m;
 }
 

@@ -16,6 +16,7 @@
 
 #include "keyvalue.hpp"
 #include "liquid.hpp"
+#include "resolve.hpp"
 
 namespace grainpack::dem {
 namespace {
@@ -30,6 +31,18 @@ template <std::size_t N>
 std::array<double, N> numbers(const Ctx& c) { return c.numbers<N>(); }
 int integer(const Ctx& c, int lo) { return static_cast<int>(c.integer(lo, 100000000)); }
 bool boolean(const Ctx& c) { return c.boolean(); }
+// An enumerated input: its value by name, or an error naming the allowed ones.
+template <class E>
+E enum_value(const Ctx& c, const std::string& what = "") {
+  E e{};
+  if (!from_string(c.value, e)) {
+    const auto& n = enum_names<E>();
+    std::string list;
+    for (std::size_t i = 0; i < n.size(); ++i) list += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + std::string(n[i]);
+    c.fail(what + "must be " + list);
+  }
+  return e;
+}
 
 }  // namespace
 
@@ -37,57 +50,12 @@ using Setter = std::function<void(const Ctx&)>;
 
 namespace {
 
-// The fill region from fill_fraction, and the numerical inputs given as auto, scaled to the
-// impact speed v of the case's groups. The rules reproduce the hand-set values of the validated
-// experiment cases (precompute/cases/experiments/make_case.sh, docs/validation.md section 9):
-//   kn = max(kn_static_ratio W' / d, kn_impact_n_m (v / 3.13 m/s)^2)
-//   sleep speed = min(0.004 v, 2 mm/s), wake speed = min(0.02 v, 2 cm/s)
-//   max_time = max(10 s, 2 T), T = the time a suspension at the fill fraction phi takes to
-//   deliver the grains at the Richardson-Zaki flux phi (1 - phi)^4.65 v.
-template <class Given, class At>
-void resolve_auto(Case& cs, const Given& given, const At& at) {
-  const double volume = std::numbers::pi / 6 * cs.d_env_m * cs.d_env_m * cs.d_env_m;
-  const double area = cs.domain_m[0] * cs.domain_m[1], column = cs.n_grains * volume / area;  // m of solid
-  if (cs.fill_fraction > 0) {
-    if (given("fill_height_m")) at("fill_height_m").fail("give fill_height_m or fill_fraction, not both");
-    cs.fill_height_m = column / cs.fill_fraction;
-    if (cs.fill_height_m > cs.domain_m[2])
-      at("fill_fraction").fail("needs a fill region " + std::to_string(cs.fill_height_m) + " m tall, above the domain's height");
-  }
-  if (cs.trace_every_auto && !cs.max_time_auto) at("trace_every_s").fail("auto (a hundredth of max_time_s) needs max_time_s = auto");
-  const bool any = cs.kn_auto || cs.sleep_speed_auto || cs.wake_speed_auto || cs.max_time_auto;
-  for (const char* k : {"kn_static_ratio", "kn_impact_n_m"})
-    if (given(k) && !cs.kn_auto) at(k).fail("applies only with kn_n_m = auto");
-  if (!any) return;
-  const char* first = cs.kn_auto ? "kn_n_m" : cs.sleep_speed_auto ? "sleep_speed_m_s" : cs.wake_speed_auto ? "wake_speed_m_s" : "max_time_s";
-  if (cs.fluid == "none") at(first).fail("auto scales to the liquid's settling speed: it needs a liquid (set fluid)");
-  const double v = case_groups(cs).v_sed;
-  if (cs.kn_auto) {
-    if (!given("kn_impact_n_m")) at("kn_n_m").fail("kn_n_m = auto needs kn_impact_n_m (the stiffness at a 3.13 m/s impact)");
-    const double w = (cs.density_kg_m3 - cs.fluid_density_kg_m3) * volume * cs.gravity_m_s2;
-    cs.kn_n_m = std::max(cs.kn_static_ratio * w / cs.d_env_m, cs.kn_impact_n_m * (v / 3.13) * (v / 3.13));
-  }
-  if (cs.sleep_speed_auto) cs.sleep_speed_m_s = std::min(0.004 * v, 2e-3);
-  if (cs.wake_speed_auto) cs.wake_speed_m_s = std::min(0.02 * v, 2e-2);
-  if (cs.max_time_auto) {
-    const double top = cs.fill_height_m > 0 ? std::min(cs.fill_height_m, cs.domain_m[2]) : cs.domain_m[2];
-    const double phi = column / top;
-    cs.max_time_s = std::max(10.0, 2.0 * column / (phi * std::pow(1 - phi, 4.65) * v));
-    if (cs.trace_every_auto) cs.trace_every_s = cs.max_time_s / 100;
-  }
-}
+using Keys = std::map<std::string, Setter>;
 
-}  // namespace
-
-namespace {
-
-// The case file's keys and what each sets in cs.
-std::map<std::string, Setter> setters(Case& cs) {
-  return {
-      {"shape", [&](const Ctx& c) {
-         static const std::set<std::string> ok = {"dendrite", "globular", "sphere", "spheroid", "file"};
-         if (!ok.count(c.value)) c.fail("unknown shape (dendrite, globular, sphere, spheroid, file)");
-         cs.shape = c.value; }},
+// The grain: its shape and size.
+void add_grain_keys(Keys& k, Case& cs) {
+  k.insert({
+      {"shape", [&](const Ctx& c) { cs.shape = enum_value<Shape>(c, "unknown shape: "); }},
       {"theta_deg", [&](const Ctx& c) {
          cs.theta_deg = positive(c);
          if (cs.theta_deg >= 180) c.fail("must be < 180");
@@ -105,23 +73,43 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"sphere_file", [&](const Ctx& c) { cs.sphere_file = c.value; }},
       {"d_env_m", [&](const Ctx& c) { cs.d_env_m = positive(c); }},
       {"density_kg_m3", [&](const Ctx& c) { cs.density_kg_m3 = positive(c); }},
+  });
+}
+
+// The scene: how many grains, the box, how they start.
+void add_scene_keys(Keys& k, Case& cs) {
+  k.insert({
       {"n_grains", [&](const Ctx& c) { cs.n_grains = integer(c, 1); if (cs.n_grains > kMaxGrains) c.fail("must be <= " + std::to_string(kMaxGrains) + " (contact records key grains in 20 bits)"); }},
       {"domain_m", [&](const Ctx& c) { cs.domain_m = numbers<3>(c); for (double v : cs.domain_m) if (!(v > 0)) c.fail("sizes must be > 0"); }},
       {"seed", [&](const Ctx& c) { cs.seed = static_cast<std::uint64_t>(integer(c, 0)); }},
-      {"lateral", [&](const Ctx& c) {
-         if (c.value != "walls" && c.value != "periodic") c.fail("must be walls or periodic");
-         cs.lateral = c.value; }},
+      {"lateral", [&](const Ctx& c) { cs.lateral = enum_value<Lateral>(c); }},
       {"fill_height_m", [&](const Ctx& c) { cs.fill_height_m = nonneg(c); }},
       {"fill_fraction", [&](const Ctx& c) { cs.fill_fraction = positive(c); if (cs.fill_fraction >= 0.38) c.fail("must be below 0.38 (random sequential addition jams)"); }},
+      {"release", [&](const Ctx& c) { cs.release = enum_value<Release>(c); }},
+      {"release_drop_m", [&](const Ctx& c) { cs.release_drop_m = positive(c); }},
+  });
+}
+
+// The contact model.
+void add_contact_keys(Keys& k, Case& cs) {
+  k.insert({
       {"kn_n_m", [&](const Ctx& c) { cs.kn_auto = c.value == "auto"; if (!cs.kn_auto) cs.kn_n_m = positive(c); }},
       {"kn_static_ratio", [&](const Ctx& c) { cs.kn_static_ratio = positive(c); }},
       {"kn_impact_n_m", [&](const Ctx& c) { cs.kn_impact_n_m = positive(c); }},
       {"wall_stiffness_ratio", [&](const Ctx& c) { cs.wall_stiffness_ratio = positive(c); }},
       {"restitution", [&](const Ctx& c) { cs.restitution = nonneg(c); if (cs.restitution >= 1) c.fail("must be in [0, 1)"); }},
       {"friction", [&](const Ctx& c) { cs.friction = nonneg(c); }},
+      {"wall_friction", [&](const Ctx& c) { cs.wall_friction = nonneg(c); }},
+      {"rolling_friction", [&](const Ctx& c) { cs.rolling_friction = nonneg(c); }},
       {"tangential_stiffness_ratio", [&](const Ctx& c) { cs.tangential_stiffness_ratio = positive(c); if (cs.tangential_stiffness_ratio > 1) c.fail("must be <= 1 (the step is set by the normal stiffness)"); }},
       {"dashpot_tension", [&](const Ctx& c) { cs.dashpot_tension = boolean(c); }},
       {"implicit_dashpot", [&](const Ctx& c) { cs.implicit_dashpot = boolean(c); }},
+  });
+}
+
+// The background drag, the step and the numerical devices.
+void add_integration_keys(Keys& k, Case& cs) {
+  k.insert({
       {"gravity_m_s2", [&](const Ctx& c) { cs.gravity_m_s2 = nonneg(c); }},
       {"drag_time_s", [&](const Ctx& c) { cs.drag_time_s = nonneg(c); }},
       {"dt_fraction", [&](const Ctx& c) { cs.dt_fraction = positive(c); if (cs.dt_fraction > 0.5) c.fail("must be <= 0.5 (unstable beyond)"); }},
@@ -131,16 +119,26 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"number_by_x", [&](const Ctx& c) { cs.number_by_x = boolean(c); }},
       {"inertia_scale", [&](const Ctx& c) { cs.inertia_scale = positive(c); if (cs.inertia_scale < 1) c.fail("must be >= 1 (it scales the inertia up to lengthen the step)"); }},
       {"free_flight_steps", [&](const Ctx& c) { cs.free_flight_steps = integer(c, 1); if (cs.free_flight_steps > 4096) c.fail("must be <= 4096"); }},
+  });
+}
+
+// Sleeping and stopping.
+void add_stopping_keys(Keys& k, Case& cs) {
+  k.insert({
       {"sleep", [&](const Ctx& c) { cs.sleep = boolean(c); }},
       {"sleep_speed_m_s", [&](const Ctx& c) { cs.sleep_speed_auto = c.value == "auto"; if (!cs.sleep_speed_auto) cs.sleep_speed_m_s = positive(c); }},
       {"sleep_force_fraction", [&](const Ctx& c) { cs.sleep_force_fraction = positive(c); }},
       {"sleep_steps", [&](const Ctx& c) { cs.sleep_steps = integer(c, 1); }},
       {"wake_speed_m_s", [&](const Ctx& c) { cs.wake_speed_auto = c.value == "auto"; if (!cs.wake_speed_auto) cs.wake_speed_m_s = positive(c); }},
       {"max_time_s", [&](const Ctx& c) { cs.max_time_auto = c.value == "auto"; if (!cs.max_time_auto) cs.max_time_s = positive(c); }},
-      {"stop_scope", [&](const Ctx& c) {
-         if (c.value != "all" && c.value != "omega") c.fail("must be all or omega");
-         cs.stop_scope = c.value; }},
+      {"stop_scope", [&](const Ctx& c) { cs.stop_scope = enum_value<StopScope>(c); }},
       {"stop_margin_d", [&](const Ctx& c) { cs.stop_margin_d = nonneg(c); }},
+  });
+}
+
+// Measurement and outputs.
+void add_measurement_keys(Keys& k, Case& cs) {
+  k.insert({
       {"omega_m", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.omega_scaled = false; }},
       {"omega_d", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.omega_scaled = true; }},
       {"profile", [&](const Ctx& c) { cs.profile = boolean(c); }},
@@ -149,30 +147,36 @@ std::map<std::string, Setter> setters(Case& cs) {
       {"vtk", [&](const Ctx& c) { cs.vtk = boolean(c); }},
       {"progress_wall_s", [&](const Ctx& c) { cs.progress_wall_s = positive(c); }},
       {"trace_every_s", [&](const Ctx& c) { cs.trace_every_auto = c.value == "auto"; if (!cs.trace_every_auto) cs.trace_every_s = nonneg(c); }},
-      {"fluid", [&](const Ctx& c) {
-         static const std::set<std::string> ok = {"none", "glycerol", "glycerol_water", "water", "air", "custom", "groups"};
-         if (!ok.count(c.value)) c.fail("unknown fluid (none, glycerol, glycerol_water, water, air, custom, groups)");
-         cs.fluid = c.value; }},
+  });
+}
+
+// The liquid.
+void add_liquid_keys(Keys& k, Case& cs) {
+  k.insert({
+      {"fluid", [&](const Ctx& c) { cs.fluid = enum_value<Fluid>(c, "unknown fluid: "); }},
       {"fluid_density_kg_m3", [&](const Ctx& c) { cs.fluid_density_kg_m3 = positive(c); }},
       {"fluid_viscosity_pa_s", [&](const Ctx& c) { cs.fluid_viscosity_pa_s = positive(c); }},
       {"stokes_number", [&](const Ctx& c) { cs.stokes_number = positive(c); }},
       {"density_ratio", [&](const Ctx& c) { cs.density_ratio = positive(c); if (cs.density_ratio >= 1) c.fail("must be < 1 (rho_f / rho_s: the grains must sink)"); }},
       {"added_mass_coefficient", [&](const Ctx& c) { cs.added_mass_coefficient = nonneg(c); }},
-      {"drag_law", [&](const Ctx& c) {
-         if (c.value != "none" && c.value != "stokes" && c.value != "appendix_a") c.fail("must be none, stokes or appendix_a");
-         cs.drag_law = c.value; }},
+      {"drag_law", [&](const Ctx& c) { cs.drag_law = enum_value<DragLaw>(c); }},
       {"hindered", [&](const Ctx& c) { cs.hindered = boolean(c); }},
       {"slab_height_d", [&](const Ctx& c) { cs.slab_height_d = positive(c); }},
-      {"lubrication", [&](const Ctx& c) {
-         if (c.value != "none" && c.value != "legendre") c.fail("must be none or legendre");
-         cs.lubrication = c.value; }},
-      {"wall_friction", [&](const Ctx& c) { cs.wall_friction = nonneg(c); }},
-      {"rolling_friction", [&](const Ctx& c) { cs.rolling_friction = nonneg(c); }},
-      {"release", [&](const Ctx& c) {
-         if (c.value != "rest" && c.value != "terminal" && c.value != "free_fall") c.fail("must be rest, terminal or free_fall");
-         cs.release = c.value; }},
-      {"release_drop_m", [&](const Ctx& c) { cs.release_drop_m = positive(c); }},
-  };
+      {"lubrication", [&](const Ctx& c) { cs.lubrication = enum_value<Lubrication>(c); }},
+  });
+}
+
+// The case file's keys and what each sets in cs, by the sections of docs/dem_case_format.md.
+Keys setters(Case& cs) {
+  Keys k;
+  add_grain_keys(k, cs);
+  add_scene_keys(k, cs);
+  add_contact_keys(k, cs);
+  add_integration_keys(k, cs);
+  add_stopping_keys(k, cs);
+  add_measurement_keys(k, cs);
+  add_liquid_keys(k, cs);
+  return k;
 }
 
 }  // namespace
@@ -184,112 +188,140 @@ std::vector<std::string> case_file_keys() {
   return out;
 }
 
-Case parse_case(const std::string& text, const std::string& name) {
-  Case cs;
-  const std::map<std::string, Setter> keys = setters(cs);
+namespace {
+
+// One file being read: its keys' lines, for errors found after the whole file is read.
+struct Reading {
+  const std::string& name;
+  Case& cs;
   std::set<std::string> seen;
-  std::map<std::string, int> key_line;  // for errors found after the whole file is read
-  int line = 0;                         // the last line read (errors about the whole file)
-  for (const Ctx& c : kv::read_fields(text, name)) {
-    line = c.line;
-    const auto it = keys.find(c.key);
-    if (it == keys.end()) c.fail("unknown key");
-    seen.insert(c.key);
-    key_line[c.key] = c.line;
-    it->second(c);
-    cs.echo.emplace_back(c.key, c.value);
+  std::map<std::string, int> key_line;
+  int line = 0;  // the last line (errors about the whole file)
+  bool given(const char* k) const { return key_line.count(k) > 0; }
+  // The line of key k as a field, to fail at.
+  Ctx at(const char* k) const {
+    const auto it = std::find_if(cs.echo.begin(), cs.echo.end(), [&](const auto& e) { return e.first == k; });
+    const auto kl = key_line.find(k);
+    return Ctx{name, kl == key_line.end() ? 0 : kl->second, k, it == cs.echo.end() ? "" : it->second};
   }
-  line = std::max(line, static_cast<int>(std::count(text.begin(), text.end(), '\n')));
-  // Required: what the case is about has no sensible default.
-  {
-    std::vector<std::string> required = {"shape", "n_grains", "domain_m"};
-    if (cs.shape == "dendrite") required.push_back("theta_deg");
-    if (cs.shape == "globular") required.push_back("xi");
-    if (cs.shape == "spheroid") required.push_back("aspect");
-    if (cs.shape == "file") required.push_back("sphere_file");
-    std::string missing;
-    for (const auto& k : required)
-      if (!seen.count(k)) missing += (missing.empty() ? "" : ", ") + k;
-    if (!missing.empty())
-      throw std::runtime_error(name + ": missing required key(s): " + missing + " (docs/dem_case_format.md)");
-  }
-  Ctx whole{name, line, "shape", cs.shape};
-  if (cs.shape == "dendrite" && cs.n_spheres < 6) {
-    Ctx w{name, key_line.count("n_spheres") ? key_line["n_spheres"] : line, "n_spheres", std::to_string(cs.n_spheres)};
+};
+
+// Required: what the case is about has no sensible default; and the keys that go with one shape.
+void check_shape(Reading& r) {
+  const Case& cs = r.cs;
+  std::vector<std::string> required = {"shape", "n_grains", "domain_m"};
+  if (cs.shape == Shape::dendrite) required.push_back("theta_deg");
+  if (cs.shape == Shape::globular) required.push_back("xi");
+  if (cs.shape == Shape::spheroid) required.push_back("aspect");
+  if (cs.shape == Shape::file) required.push_back("sphere_file");
+  std::string missing;
+  for (const auto& k : required)
+    if (!r.seen.count(k)) missing += (missing.empty() ? "" : ", ") + k;
+  if (!missing.empty()) throw std::runtime_error(r.name + ": missing required key(s): " + missing + " (docs/dem_case_format.md)");
+  if (cs.shape == Shape::dendrite && cs.n_spheres < 6) {
+    Ctx w{r.name, r.given("n_spheres") ? r.key_line["n_spheres"] : r.line, "n_spheres", std::to_string(cs.n_spheres)};
     w.fail("a dendrite needs at least 6 contact spheres (one per arm)");
   }
-  for (const auto& [k, v] : cs.echo)
-    if (k == "sphere_inset" && cs.shape != "dendrite") {
-      Ctx w{name, key_line[k], k, v};
-      w.fail("applies to shape = dendrite only (the other shapes' spheres are the shape itself)");
-    }
-  if (cs.stop_scope == "omega" && !cs.sleep) {
-    Ctx w{name, key_line["stop_scope"], "stop_scope", cs.stop_scope};
-    w.fail("needs sleep = true (the region's rest is decided by its grains sleeping)");
-  }
-  if (cs.omega_scaled)
-    for (double& v : cs.omega_m) v *= cs.d_env_m;
-  // The liquid: which keys go with which fluid, and the liquid-free model's background drag.
-  auto given = [&](const char* k) { return key_line.count(k) > 0; };
-  auto at = [&](const char* k) {
-    const auto it = std::find_if(cs.echo.begin(), cs.echo.end(), [&](const auto& e) { return e.first == k; });
-    return Ctx{name, key_line[k], k, it == cs.echo.end() ? "" : it->second};
-  };
-  if (cs.fluid == "none") {
+  if (r.given("sphere_inset") && cs.shape != Shape::dendrite)
+    r.at("sphere_inset").fail("applies to shape = dendrite only (the other shapes' spheres are the shape itself)");
+  if (cs.stop_scope == StopScope::omega && !cs.sleep)
+    r.at("stop_scope").fail("needs sleep = true (the region's rest is decided by its grains sleeping)");
+}
+
+// Which keys go with which fluid, and the liquid-free model's background drag; then the fluid resolved.
+void check_and_resolve_liquid(Reading& r) {
+  Case& cs = r.cs;
+  if (!has_liquid(cs)) {
     for (const char* k : {"fluid_density_kg_m3", "fluid_viscosity_pa_s", "stokes_number", "density_ratio", "added_mass_coefficient",
                           "drag_law", "hindered", "slab_height_d", "lubrication"})
-      if (given(k)) at(k).fail("applies only with a liquid (set fluid)");
-    if (cs.release == "terminal") at("release").fail("needs a liquid (set fluid): the settling speed is the liquid's");
-  } else {
-    if (given("drag_time_s") && cs.drag_time_s > 0)
-      at("drag_time_s").fail("is the liquid-free model's background drag; with fluid set the liquid's drag applies");
-    cs.drag_time_s = 0;
-    const bool custom = cs.fluid == "custom", groups = cs.fluid == "groups";
-    for (const char* k : {"fluid_density_kg_m3", "fluid_viscosity_pa_s"})
-      if (given(k) != custom) {
-        Ctx w = given(k) ? at(k) : Ctx{name, line, "fluid", cs.fluid};
-        w.fail(custom ? std::string("fluid = custom needs ") + k : std::string("applies only with fluid = custom"));
-      }
-    for (const char* k : {"stokes_number", "density_ratio"})
-      if (given(k) != groups) {
-        Ctx w = given(k) ? at(k) : Ctx{name, line, "fluid", cs.fluid};
-        w.fail(groups ? std::string("fluid = groups needs ") + k : std::string("applies only with fluid = groups"));
-      }
-    if (custom && !(cs.fluid_density_kg_m3 < cs.density_kg_m3))
-      at("fluid_density_kg_m3").fail("must be below density_kg_m3 (the grains must sink)");
-    if (!groups && !custom) {
-      try {
-        const auto f = fluid_preset(cs.fluid);
-        if (!(f.density_kg_m3 < cs.density_kg_m3)) at("fluid").fail("is denser than the grains (density_kg_m3)");
-      } catch (const std::invalid_argument& e) {
-        at("fluid").fail(e.what());
-      }
-    }
-    try {
-      resolve_liquid(cs);
-    } catch (const std::invalid_argument& e) {
-      at(groups ? "stokes_number" : "fluid").fail(e.what());
-    }
+      if (r.given(k)) r.at(k).fail("applies only with a liquid (set fluid)");
+    if (cs.release == Release::terminal) r.at("release").fail("needs a liquid (set fluid): the settling speed is the liquid's");
+    return;
   }
-  if (given("release_drop_m") && cs.release != "free_fall") at("release_drop_m").fail("applies only with release = free_fall");
-  resolve_auto(cs, given, at);
+  if (r.given("drag_time_s") && cs.drag_time_s > 0)
+    r.at("drag_time_s").fail("is the liquid-free model's background drag; with fluid set the liquid's drag applies");
+  cs.drag_time_s = 0;
+  const bool custom = cs.fluid == Fluid::custom, groups = cs.fluid == Fluid::groups;
+  auto needs = [&](const char* k, bool with, const char* fluid) {
+    if (r.given(k) == with) return;
+    Ctx w = r.given(k) ? r.at(k) : Ctx{r.name, r.line, "fluid", to_string(cs.fluid)};
+    w.fail(with ? std::string("fluid = ") + fluid + " needs " + k : std::string("applies only with fluid = ") + fluid);
+  };
+  for (const char* k : {"fluid_density_kg_m3", "fluid_viscosity_pa_s"}) needs(k, custom, "custom");
+  for (const char* k : {"stokes_number", "density_ratio"}) needs(k, groups, "groups");
+  if (custom && !(cs.fluid_density_kg_m3 < cs.density_kg_m3))
+    r.at("fluid_density_kg_m3").fail("must be below density_kg_m3 (the grains must sink)");
+  if (!groups && !custom && !(fluid_preset(to_string(cs.fluid)).density_kg_m3 < cs.density_kg_m3))
+    r.at("fluid").fail("is denser than the grains (density_kg_m3)");
+  try {
+    resolve_liquid(cs);
+  } catch (const std::invalid_argument& e) {
+    r.at(groups ? "stokes_number" : "fluid").fail(e.what());
+  }
+}
+
+// The inputs given as auto: which keys they need, then resolve_auto.
+void check_and_resolve_auto(Reading& r) {
+  Case& cs = r.cs;
+  if (cs.fill_fraction > 0 && r.given("fill_height_m")) r.at("fill_height_m").fail("give fill_height_m or fill_fraction, not both");
+  if (cs.trace_every_auto && !cs.max_time_auto) r.at("trace_every_s").fail("auto (a hundredth of max_time_s) needs max_time_s = auto");
+  for (const char* k : {"kn_static_ratio", "kn_impact_n_m"})
+    if (r.given(k) && !cs.kn_auto) r.at(k).fail("applies only with kn_n_m = auto");
+  if (cs.kn_auto || cs.sleep_speed_auto || cs.wake_speed_auto || cs.max_time_auto) {
+    const char* first = cs.kn_auto ? "kn_n_m" : cs.sleep_speed_auto ? "sleep_speed_m_s" : cs.wake_speed_auto ? "wake_speed_m_s" : "max_time_s";
+    if (!has_liquid(cs)) r.at(first).fail("auto scales to the liquid's settling speed: it needs a liquid (set fluid)");
+    if (cs.kn_auto && !r.given("kn_impact_n_m")) r.at("kn_n_m").fail("kn_n_m = auto needs kn_impact_n_m (the stiffness at a 3.13 m/s impact)");
+  }
+  try {
+    resolve_auto(cs);
+  } catch (const ResolveError& e) {
+    r.at(e.key.c_str()).fail(e.what());
+  }
+}
+
+// Omega: a box, laterally in the domain; a relative 1e-5 over is the rounding of a width given in
+// diameters (14.1421 d), which the measurement clips.
+void check_omega(Reading& r) {
+  const Case& cs = r.cs;
   const auto& o = cs.omega_m;
   if (!(o[0] < o[1] && o[2] < o[3] && o[4] < o[5])) {
-    Ctx w{name, line, "omega", ""};
+    Ctx w{r.name, r.line, "omega", ""};
     w.fail("region must have x0 < x1, y0 < y1, z0 < z1");
   }
-  // A given Omega lies in the domain laterally; a relative 1e-5 over is the rounding of a width
-  // given in diameters (14.1421 d), which the measurement clips.
   const double tol = 1e-5 * std::max(cs.domain_m[0], cs.domain_m[1]);
-  const bool omega_given = key_line.count("omega_d") || key_line.count("omega_m");
-  if (omega_given && (o[0] < -tol || o[1] > cs.domain_m[0] + tol || o[2] < -tol || o[3] > cs.domain_m[1] + tol)) {
-    const std::string k = key_line.count("omega_d") ? "omega_d" : "omega_m";
+  if ((r.given("omega_d") || r.given("omega_m")) && (o[0] < -tol || o[1] > cs.domain_m[0] + tol || o[2] < -tol || o[3] > cs.domain_m[1] + tol)) {
     char msg[240];
     std::snprintf(msg, sizeof msg, "reaches outside the domain in x or y (x %.9g to %.9g m, y %.9g to %.9g m; domain_m %.9g x %.9g m)",
                   o[0], o[1], o[2], o[3], cs.domain_m[0], cs.domain_m[1]);
-    Ctx w{name, key_line[k], k, ""};
+    Ctx w = r.at(r.given("omega_d") ? "omega_d" : "omega_m");
+    w.value = "";
     w.fail(msg);
   }
+}
+
+}  // namespace
+
+Case parse_case(const std::string& text, const std::string& name) {
+  Case cs;
+  const Keys keys = setters(cs);
+  Reading r{name, cs, {}, {}, 0};
+  for (const Ctx& c : kv::read_fields(text, name)) {
+    r.line = c.line;
+    const auto it = keys.find(c.key);
+    if (it == keys.end()) c.fail("unknown key");
+    r.seen.insert(c.key);
+    r.key_line[c.key] = c.line;
+    it->second(c);
+    cs.echo.emplace_back(c.key, c.value);
+  }
+  r.line = std::max(r.line, static_cast<int>(std::count(text.begin(), text.end(), '\n')));
+  check_shape(r);
+  if (cs.omega_scaled)
+    for (double& v : cs.omega_m) v *= cs.d_env_m;
+  check_and_resolve_liquid(r);
+  if (r.given("release_drop_m") && cs.release != Release::free_fall) r.at("release_drop_m").fail("applies only with release = free_fall");
+  check_and_resolve_auto(r);
+  check_omega(r);
   return cs;
 }
 
@@ -305,93 +337,6 @@ Case read_case(const std::string& path) {
     c.output_prefix = (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? path.substr(0, dot) : path;
   }
   return c;
-}
-
-bool has_liquid(const Case& c) { return c.fluid != "none"; }
-
-namespace {
-
-bool output_only(const std::string& k) {
-  // Output-only keys do not change the trajectory, so they do not invalidate a checkpoint.
-  return k == "output_prefix" || k == "checkpoint_wall_s" || k == "vtk" || k == "progress_wall_s" || k == "trace_every_s";
-}
-
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-
-std::uint64_t fnv(std::uint64_t h, const std::string& s) {
-  for (char ch : s) {
-    h ^= static_cast<unsigned char>(ch);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-}  // namespace
-
-std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) {
-  auto b = [](bool v) { return std::string(v ? "true" : "false"); };
-  auto arr = [](const auto& a) {
-    std::string s;
-    for (double v : a) {
-      if (!s.empty()) s += ' ';
-      s += fmt(v);
-    }
-    return s;
-  };
-  std::vector<std::pair<std::string, std::string>> r = {
-      {"shape", c.shape}, {"theta_deg", fmt(c.theta_deg)}, {"n_spheres", std::to_string(c.n_spheres)},
-      {"sphere_inset", c.sphere_inset_volume ? "volume" : fmt(c.sphere_inset)}, {"xi", fmt(c.xi)}, {"aspect", fmt(c.aspect)},
-      {"sphere_file", c.sphere_file}, {"d_env_m", fmt(c.d_env_m)}, {"density_kg_m3", fmt(c.density_kg_m3)},
-      {"n_grains", std::to_string(c.n_grains)}, {"domain_m", arr(c.domain_m)}, {"lateral", c.lateral}, {"seed", std::to_string(c.seed)},
-      {"fill_height_m", fmt(c.fill_height_m)}, {"kn_n_m", fmt(c.kn_n_m)}, {"wall_stiffness_ratio", fmt(c.wall_stiffness_ratio)},
-      {"restitution", fmt(c.restitution)}, {"friction", fmt(c.friction)},
-      {"tangential_stiffness_ratio", fmt(c.tangential_stiffness_ratio)}, {"dashpot_tension", b(c.dashpot_tension)},
-      {"implicit_dashpot", b(c.implicit_dashpot)},
-      {"gravity_m_s2", fmt(c.gravity_m_s2)}, {"drag_time_s", fmt(c.drag_time_s)}, {"dt_fraction", fmt(c.dt_fraction)},
-      {"dt_s", fmt(c.dt_s)}, {"max_overlap_fraction", fmt(c.max_overlap_fraction)}, {"list_skin", fmt(c.list_skin)},
-      {"free_flight_steps", std::to_string(c.free_flight_steps)}, {"number_by_x", b(c.number_by_x)},
-      {"inertia_scale", fmt(c.inertia_scale)},
-      {"sleep", b(c.sleep)}, {"sleep_speed_m_s", fmt(c.sleep_speed_m_s)}, {"sleep_force_fraction", fmt(c.sleep_force_fraction)},
-      {"sleep_steps", std::to_string(c.sleep_steps)}, {"wake_speed_m_s", fmt(c.wake_speed_m_s)}, {"max_time_s", fmt(c.max_time_s)},
-      {"stop_scope", c.stop_scope}, {"stop_margin_d", fmt(c.stop_margin_d)}, {"omega_m", arr(c.omega_m)},
-      {"profile", b(c.profile)}, {"output_prefix", c.output_prefix}, {"checkpoint_wall_s", fmt(c.checkpoint_wall_s)},
-      {"vtk", b(c.vtk)}, {"progress_wall_s", fmt(c.progress_wall_s)}, {"trace_every_s", fmt(c.trace_every_s)},
-      {"fluid", c.fluid}, {"fluid_density_kg_m3", fmt(c.fluid_density_kg_m3)}, {"fluid_viscosity_pa_s", fmt(c.fluid_viscosity_pa_s)},
-      {"stokes_number", fmt(c.stokes_number)}, {"density_ratio", fmt(c.density_ratio)},
-      {"added_mass_coefficient", fmt(c.added_mass_coefficient)}, {"drag_law", c.drag_law}, {"hindered", b(c.hindered)},
-      {"slab_height_d", fmt(c.slab_height_d)}, {"lubrication", c.lubrication}, {"wall_friction", fmt(c.wall_friction)},
-      {"rolling_friction", fmt(c.rolling_friction)}, {"release", c.release}, {"release_drop_m", fmt(c.release_drop_m)},
-  };
-  std::sort(r.begin(), r.end());
-  return r;
-}
-
-// Keys added after result format v3: at their default they stay out of the hash, so that the
-// results made before they existed still match the cases they were made for.
-namespace {
-bool hash_neutral(const std::string& k, const std::string& v) {
-  return (k == "lateral" && v == "walls") || (k == "free_flight_steps" && v == "1") ||
-         (k == "number_by_x" && v == "false") || (k == "inertia_scale" && v == "1") ||
-         (k == "implicit_dashpot" && v == "false");
-}
-}  // namespace
-
-std::uint64_t case_hash(const Case& c) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the sorted resolved key = value lines
-  for (const auto& [k, v] : resolved_inputs(c))
-    if (!output_only(k) && !hash_neutral(k, v)) h = fnv(h, k + "=" + v + "\n");
-  return h;
-}
-
-std::uint64_t legacy_case_hash(const Case& c) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the key = value text in file order
-  for (const auto& [k, v] : c.echo)
-    if (!output_only(k)) h = fnv(h, k + "=" + v + "\n");
-  return h;
 }
 
 }  // namespace grainpack::dem

@@ -1,137 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// DEM case files: "key = value" lines, documented in docs/dem_case_format.md.
+// The DEM case-file reader: "key = value" lines, documented in docs/dem_case_format.md, into a
+// resolved Case (case.hpp; the resolve step: resolve.hpp).
 #ifndef GRAINPACK_PRECOMPUTE_DEM_CASE_FILE_HPP
 #define GRAINPACK_PRECOMPUTE_DEM_CASE_FILE_HPP
 
-#include <array>
-#include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
+
+#include "case.hpp"
 
 namespace grainpack::dem {
 
-struct Case {
-  // grain
-  std::string shape = "dendrite";  // dendrite | globular | sphere | spheroid | file
-  double theta_deg = 45;
-  int n_spheres = 527;             // dendrite surface spheres; spheroid axis spheres
-  double sphere_inset = 1;         // dendrite sphere centres this many radii inside the surface
-  bool sphere_inset_volume = false;  // sphere_inset = volume: the inset whose contact shape has the envelope's volume
-  double xi = 1.0;
-  double aspect = 1.5625;          // spheroid a/b (Table I: 1.25:0.8:0.8)
-  std::string sphere_file;
-  double d_env_m = 7e-3;
-  double density_kg_m3 = 1400;
-  // scene
-  int n_grains = 1000;
-  std::array<double, 3> domain_m = {0.084, 0.084, 0.5};
-  std::uint64_t seed = 1;
-  // Lateral boundaries: "walls" (semirigid x and y walls, the paper's box) or "periodic" (x and
-  // y periodic: a bulk bed with no side walls; the floor stays a wall).
-  std::string lateral = "walls";
-  double fill_height_m = 0;        // RSA region top (0 = the whole domain height)
-  double fill_fraction = 0;        // > 0: the fill region's height is set so its envelope fraction is this
-  // Numerical inputs scaled to the case's own impact speed v (the groups' settling or free-fall
-  // speed, docs/dem_case_format.md "auto"): kn_n_m, sleep/wake speeds and max_time_s given as auto.
-  bool kn_auto = false, sleep_speed_auto = false, wake_speed_auto = false, max_time_auto = false, trace_every_auto = false;
-  double kn_static_ratio = 5000;   // auto kn: a resting grain compresses a contact by d / this ...
-  double kn_impact_n_m = 0;        // ... or kn = this (v / 3.13 m/s)^2, the larger
-  // contact model
-  double kn_n_m = 2000;            // sphere-sphere normal stiffness
-  double wall_stiffness_ratio = 0.5;  // semirigid walls: k_wall = ratio * kn
-  double restitution = 0.0;        // 0 = critical damping (the paper's low-St protocol)
-  double friction = 0.0;           // Coulomb coefficient between grains (0: frictionless, as the paper)
-  double tangential_stiffness_ratio = 2.0 / 7.0;  // k_t / k_n of the tangential spring
-  // Classical Kelvin-Voigt: the dashpot may pull while the spheres still overlap, which gives
-  // zero restitution at critical damping (the paper's protocol). false: force clamped at >= 0
-  // (no pull; then critical damping still rebounds with e ~ 0.1).
-  bool dashpot_tension = true;
-  // The contact dashpots (normal, and tangential where a spring sticks) act on the grain's
-  // velocity at the step's end, its partners' at the step's start: one 6 x 6 solve a grain.
-  bool implicit_dashpot = false;
-  double gravity_m_s2 = 9.81;
-  double drag_time_s = 0.05;       // background drag (the liquid): v decays as exp(-t/tau); 0 = off
-  double dt_fraction = 0.05;       // time step as a fraction of the contact duration
-  double dt_s = 0;                 // if > 0, the time step itself (overrides dt_fraction)
-  double max_overlap_fraction = 0.25;  // abort when an overlap exceeds this x sphere radius
-  double list_skin = 1.0;          // neighbour-list skin / largest sphere radius, (0, 2]: speed only
-  // Multirate: every this many steps, a grain that nothing can touch within them (no sphere pair
-  // or wall within a reach bounded by the fastest grain's motion) flies them in one exact step
-  // of its own free motion and is left out of the steps between; 1 = off.
-  int free_flight_steps = 1;
-  // Number the placed grains by lateral position x, not in placement order: the threads work on
-  // lateral slabs, so their grains then sit in separate stretches of every per-grain array.
-  // The same initial state relabelled; the trajectory changes (chaotically) from false.
-  bool number_by_x = false;
-  // Density scaling, the quasi-static DEM device: the grains' inertia (mass, added mass and
-  // moments of inertia) times this, their weight, buoyancy, drag and wet restitution unchanged.
-  // The contact time and so the step grow as its square root; static overlaps do not change.
-  // The dynamics then run at St x inertia_scale (recorded in the result as effective_stokes_number).
-  double inertia_scale = 1;
-  // sleeping and stopping
-  bool sleep = true;
-  double sleep_speed_m_s = 2e-4;   // a grain sleeps after sleep_steps below this speed ...
-  double sleep_force_fraction = 0.05;  // ... and with net force below this x its weight
-  int sleep_steps = 400;
-  double wake_speed_m_s = 2e-3;    // a sleeper wakes when hit faster than this
-  double max_time_s = 30;          // simulated-time limit
-  // Which grains must be at rest and balanced before the run stops: "all", or "omega": those
-  // with centres below the top of Omega plus stop_margin_d equivalent diameters (the grains that
-  // shape the Voronoi cells measured in Omega), once no other grain moves faster than
-  // wake_speed_m_s; grains still creeping above are left moving.
-  std::string stop_scope = "all";
-  double stop_margin_d = 3;
-  // measurement
-  std::array<double, 6> omega_m = {0.022, 0.062, 0.022, 0.062, 0.010, 0.020};  // x0 x1 y0 y1 z0 z1
-  bool omega_scaled = false;       // true: omega given in units of d_env (key omega_d)
-  bool profile = true;
-  // output
-  std::string output_prefix;       // default: case file path without extension
-  double checkpoint_wall_s = 30;
-  bool vtk = true;
-  double progress_wall_s = 2;
-  double trace_every_s = 0;        // > 0: g in Omega every this many simulated seconds -> PREFIX.trace.tsv
-  // liquid (none: the paper's model, with the background drag drag_time_s)
-  std::string fluid = "none";      // none | glycerol | glycerol_water | water | air (Table III) | custom | groups
-  double fluid_density_kg_m3 = 0;  // custom; otherwise filled from the preset or the groups
-  double fluid_viscosity_pa_s = 0;
-  double stokes_number = 0;        // fluid = groups: St by Eq. 9 ...
-  double density_ratio = 0;        // ... and rho_f / rho_s; the viscosity is solved for
-  double added_mass_coefficient = 0.5;  // C_m of a sphere
-  std::string drag_law = "appendix_a";  // none | stokes | appendix_a (Oseen / Mikhailov-Freire)
-  bool hindered = true;            // collective settling: liquid velocity of zero net flux, Di Felice voidage
-  double slab_height_d = 1;        // slab height for the liquid velocity and voidage, in d_env
-  std::string lubrication = "legendre";  // none | legendre: restitution = restitution x exp(-35 / St_impact)
-  double wall_friction = 0;        // Coulomb coefficient between grains and walls
-  double rolling_friction = 0;     // rolling resistance coefficient (torque mu_r R f_n per sphere contact)
-  std::string release = "rest";    // rest | terminal (single-grain settling speed) | free_fall (from release_drop_m)
-  double release_drop_m = 0.5;     // free-fall drop before the grains reach the fill region (Eq. A2's h)
-
-  // The normalised key = value text, for the result file and the checkpoint hash.
-  std::vector<std::pair<std::string, std::string>> echo;
-};
-
-bool has_liquid(const Case& c);
-// Parses a case file; errors name the file, line, key and value.
+// Parses and resolves a case file; errors name the file, line, key and value.
 Case read_case(const std::string& path);
 Case parse_case(const std::string& text, const std::string& name);
 // The keys a case file may hold.
 std::vector<std::string> case_file_keys();
-// Every input of the case as the run uses it (defaults and derived liquid data included), by
-// key, formatted to round-trip; the result file lists them.
-std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c);
-// Hash of the resolved inputs that shape the trajectory (output-only keys left out): the order
-// of the keys in the file and defaults written out do not change it.
-std::uint64_t case_hash(const Case& c);
-// The hash of versions before 0.3 (of the key = value text as written), still accepted when a
-// result or checkpoint written by them is read back.
-std::uint64_t legacy_case_hash(const Case& c);
-// Most grains a case may hold: contact records key grains in 20 bits.
-inline constexpr int kMaxGrains = (1 << 20) - 9;
-// Smallest dendrite apex angle: below it the arms outgrow the clump's sphere budget and the
-// surface lattice (placement time grows as 1/theta^3; 10 deg takes 4 s).
-inline constexpr double kMinThetaDeg = 10;
 
 }  // namespace grainpack::dem
 

@@ -2,6 +2,8 @@
 // DEM checkpoints: the full state in a checksummed binary file, written atomically.
 #include "system.hpp"
 
+#include "resolve.hpp"
+
 #include <cstring>
 #include <fstream>
 #include <iterator>

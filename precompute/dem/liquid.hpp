@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "drag.hpp"
+
 namespace grainpack::dem {
 
 struct Case;
@@ -36,20 +38,8 @@ struct Liquid {
 // Needs the case's resolved fluid (resolve_liquid) and the template's volume.
 Liquid make_liquid(const Case& c, double volume);
 
-// The case's groups, recorded with every result.
-struct Groups {
-  double v_sed = 0;        // single-grain settling speed (Appendix A, Eq. A1), or free fall (A2) in air, m/s
-  double re = 0;           // rho_f d v_sed / mu
-  double stokes = 0;       // Eq. 9: rho_s d v_sed / (9 mu)
-  double density_ratio = 0;  // rho_f / rho_s
-  bool free_fall = false;    // v_sed from Eq. A2 (release = free_fall)
-};
-Groups case_groups(const Case& c);
-
-// Fills a case's fluid density and viscosity from its preset, or from its groups (stokes_number
-// with density_ratio: the viscosity is found such that Eq. 9 on the case's own grain and
-// Appendix A's settling speed gives that St). Errors name the keys.
-void resolve_liquid(Case& c);
+// Single-grain settling speed by a drag law (Stokes, else Appendix A), m/s.
+double settling_speed(DragLaw law, double rho_s, double rho_f, double mu, double d, double g);
 
 // Viscosity at which a grain of density rho_s and diameter d in a fluid of density rho_f settles
 // with Stokes number st (Eq. 9, v by Appendix A). Throws when no viscosity gives it.

@@ -110,8 +110,8 @@ void System::initialise() {
   // a column long enough to reach it), or after a free fall from release_drop_m (Eq. A2): the
   // part of the column they cross unhindered is skipped, not simulated.
   double v0 = 0;
-  if (case_.release == "free_fall") v0 = grainpack::detail::free_fall_velocity(case_.gravity_m_s2, case_.release_drop_m);
-  if (case_.release == "terminal") v0 = case_groups(case_).v_sed;
+  if (case_.release == Release::free_fall) v0 = grainpack::detail::free_fall_velocity(case_.gravity_m_s2, case_.release_drop_m);
+  if (case_.release == Release::terminal) v0 = case_.groups.v_sed;
   for (auto& b : bodies_) b.v = Vector3d(0, 0, -v0);
   for (std::size_t g = 0; g < n; ++g) poses_.update_world(g, bodies_[g]);
   stats_ = Stats{};

@@ -18,6 +18,7 @@
 #include "file_io.hpp"
 #include "git_version.h"
 #include "liquid.hpp"
+#include "resolve.hpp"
 #include "system.hpp"
 #include "table.hpp"
 
@@ -110,14 +111,14 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
   o["d_env_m"] = r.d_env;
   o["v_env_m3"] = r.v_env;
   o["n_contact_spheres"] = r.n_spheres;
-  if (c.shape == "dendrite") o["sphere_inset"] = r.sphere_inset;
+  if (c.shape == Shape::dendrite) o["sphere_inset"] = r.sphere_inset;
   o["bed_height_m"] = r.bed_height;
   if (has_liquid(c)) {
     // The case in physical units and by its groups (St by Eq. 9 on the case's own grain and fluid).
-    const Groups gr = case_groups(c);
-    o["liquid"] = {{"fluid", c.fluid}, {"fluid_density_kg_m3", c.fluid_density_kg_m3}, {"fluid_viscosity_pa_s", c.fluid_viscosity_pa_s},
-                   {"drag_law", c.drag_law}, {"hindered", c.hindered}, {"lubrication", c.lubrication},
-                   {"added_mass_coefficient", c.added_mass_coefficient}, {"release", c.release}};
+    const Groups& gr = c.groups;
+    o["liquid"] = {{"fluid", to_string(c.fluid)}, {"fluid_density_kg_m3", c.fluid_density_kg_m3}, {"fluid_viscosity_pa_s", c.fluid_viscosity_pa_s},
+                   {"drag_law", to_string(c.drag_law)}, {"hindered", c.hindered}, {"lubrication", to_string(c.lubrication)},
+                   {"added_mass_coefficient", c.added_mass_coefficient}, {"release", to_string(c.release)}};
     o["groups"] = {{"stokes_number", gr.stokes}, {"density_ratio", gr.density_ratio}, {"v_sed_m_s", gr.v_sed}, {"reynolds", gr.re},
                    {"v_sed_from", gr.free_fall ? "free fall, Eq. A2" : "settling, Eq. A1"}, {"friction", c.friction},
                    {"wall_friction", c.wall_friction}, {"rolling_friction", c.rolling_friction}, {"restitution_dry", c.restitution},
@@ -192,7 +193,7 @@ class Trace {
     double z_top = 0;
     for (const auto& x : centres) z_top = std::max(z_top, x.z());
     const auto r = packing_in_box(centres, sys.grain().volume, c_.domain_m, c_.omega_m, static_cast<unsigned>(c_.seed),
-                                  c_.lateral == "periodic");
+                                  c_.lateral == Lateral::periodic);
     char line[256];
     std::snprintf(line, sizeof line, "%.6f %lld %d %.6g %.6f %.6f %d %.6g\n", sys.stats().time, (long long)sys.stats().steps,
                   sys.n_awake(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells, z_top);
@@ -225,13 +226,13 @@ bool region_settled(const System& sys, double z_stop) {
 
 GrainTemplate make_template(const Case& c) {
   const double d = c.d_env_m;
-  if (c.shape == "dendrite") {
+  if (c.shape == Shape::dendrite) {
     const double theta = c.theta_deg * std::numbers::pi / 180;
     return make_dendrite(theta, d, c.n_spheres, c.sphere_inset_volume ? matched_dendrite_inset(theta, c.n_spheres) : c.sphere_inset);
   }
-  if (c.shape == "globular") return make_globular(c.xi, d);
-  if (c.shape == "sphere") return make_sphere(d);
-  if (c.shape == "spheroid") return make_spheroid(c.aspect, d, c.n_spheres);
+  if (c.shape == Shape::globular) return make_globular(c.xi, d);
+  if (c.shape == Shape::sphere) return make_sphere(d);
+  if (c.shape == Shape::spheroid) return make_spheroid(c.aspect, d, c.n_spheres);
   return make_from_file(c.sphere_file, d);
 }
 
@@ -300,7 +301,7 @@ RunResult run_case(const Case& c, bool quiet) {
   const double t_start = sys.stats().time;  // simulated time at this process's start (resumed runs)
   const int n = c.n_grains;
   // The grains whose rest ends the run: all, or (stop_scope = omega) those below z_stop.
-  const bool omega_scope = c.stop_scope == "omega";
+  const bool omega_scope = c.stop_scope == StopScope::omega;
   const double z_stop = stop_height(c);
   auto in_scope = [&](int g) { return !omega_scope || sys.bodies()[g].x.z() < z_stop; };
   auto scope_at_rest = [&] { return omega_scope ? region_settled(sys, z_stop) : sys.at_rest(); };
@@ -370,7 +371,7 @@ RunResult run_case(const Case& c, bool quiet) {
   const auto centres = centres_of(sys);
   double zmax = 0;
   for (const auto& x : centres) zmax = std::max(zmax, x.z());
-  const bool periodic = c.lateral == "periodic";
+  const bool periodic = c.lateral == Lateral::periodic;
   r.omega = packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed), periodic);
   // The profile keeps 3 d from side walls; periodic, it spans the whole width.
   if (c.profile)

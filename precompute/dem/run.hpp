@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "case_file.hpp"
+#include "case.hpp"
 #include "grain.hpp"
 #include "measure.hpp"
 

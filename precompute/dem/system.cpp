@@ -57,7 +57,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   flight_.span_steps = case_.free_flight_steps;
   implicit_ = case_.implicit_dashpot;
   sleep_ = {case_.sleep, case_.sleep_speed_m_s, case_.sleep_force_fraction, case_.sleep_steps};
-  if (fluid_.liquid.on) fluid_.drag = DragModel{drag_law_from(case_.drag_law), case_.hindered, fluid_.liquid.rho_f, fluid_.liquid.mu, fluid_.liquid.d};
+  if (fluid_.liquid.on) fluid_.drag = DragModel{case_.drag_law, case_.hindered, fluid_.liquid.rho_f, fluid_.liquid.mu, fluid_.liquid.d};
   fluid_.hindered = fluid_.liquid.on && case_.hindered;
   fluid_.drag_time_s = case_.drag_time_s;
   fluid_.dry_mass = mass_;
@@ -74,7 +74,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   double rotation_reach = 0;
   for (const auto& sp : tmpl_.spheres) rotation_reach = std::max(rotation_reach, sp.pos.norm());
   lists_.configure(skin, rotation_reach);
-  boundary_ = Boundary(case_.lateral == "periodic", case_.domain_m, 2.0 * tmpl_.bounding_radius + skin);
+  boundary_ = Boundary(case_.lateral == Lateral::periodic, case_.domain_m, 2.0 * tmpl_.bounding_radius + skin);
 }
 
 // The contact laws between grains and on walls (contact/): the same damping, each its own
@@ -82,7 +82,7 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
 // holds at every contact.
 void System::set_contact_laws() {
   contact::ContactDamping damping(case_.restitution);
-  if (fluid_.liquid.on && case_.lubrication == "legendre") {
+  if (fluid_.liquid.on && case_.lubrication == Lubrication::legendre) {
     damping.wet = true;
     damping.rho_s = fluid_.liquid.rho_s, damping.rho_f = fluid_.liquid.rho_f, damping.added_mass_coefficient = fluid_.liquid.added_mass_coefficient;
     damping.d = fluid_.liquid.d, damping.mu = fluid_.liquid.mu;

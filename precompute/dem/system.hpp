@@ -12,7 +12,7 @@
 
 #include "body.hpp"
 #include "boundary.hpp"
-#include "case_file.hpp"
+#include "case.hpp"
 #include "contact/model.hpp"
 #include "contact/pass_records.hpp"
 #include "flight.hpp"

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "case_file.hpp"
+#include "resolve.hpp"
 #include "grain.hpp"
 #include "measure.hpp"
 #include "run.hpp"
@@ -214,7 +215,7 @@ TEST(ContactGeometryTest, ContactVolumeIsTheSameOnAnyNumberOfThreads) {
 TEST(ConservationTest, MomentumWithoutWallsAndGravity) {
   for (const char* shape : {"sphere", "dendrite"}) {
     Case c = free_space(40);
-    c.shape = shape;
+    c.shape = test::named<Shape>(shape);
     c.n_spheres = 60;
     c.domain_m = {0.06, 0.06, 0.06};
     c.restitution = 0.3;
@@ -374,7 +375,7 @@ TEST(ActiveSpheresTest, PairListRebuildsChangeNothingInAFrictionalPeriodicBed) {
   Case c = small_dendrite_case();
   c.friction = 0.3;
   c.wall_friction = 0.3;
-  c.lateral = "periodic";
+  c.lateral = Lateral::periodic;
   c.list_skin = 0.25;
   expect_skin_changes_nothing(c, 9000);
 }
@@ -387,7 +388,7 @@ TEST(ActiveSpheresTest, EachPairOnceEqualsBothSides) {
   c.friction = 0.3;
   c.wall_friction = 0.3;
   c.rolling_friction = 0.05;
-  c.lateral = "periodic";
+  c.lateral = Lateral::periodic;
   c.sleep = false;
   System s(c, make_template(c));
   s.initialise();
@@ -440,7 +441,7 @@ TEST(StopScopeTest, RegionSettledOnlyWhenNothingFallsIn) {
 // the result), measured in the lowest zmax_m of its middle.
 Case quick_column(int n, double height_m, double zmax_m) {
   Case c;
-  c.shape = "sphere";
+  c.shape = Shape::sphere;
   c.n_grains = n;
   c.domain_m = {0.035, 0.035, height_m};
   c.drag_time_s = 0.01;
@@ -460,7 +461,7 @@ TEST(StopScopeTest, OmegaScopeMeasuresLikeTheFullRun) {
   Case all = c, omega = c;
   all.output_prefix = (dir / "all").string();
   omega.output_prefix = (dir / "omega").string();
-  omega.stop_scope = "omega";
+  omega.stop_scope = StopScope::omega;
   omega.stop_margin_d = 1;
   const RunResult ra = run_case(all, true), ro = run_case(omega, true);
   EXPECT_EQ(ra.status, "equilibrium");

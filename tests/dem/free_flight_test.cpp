@@ -30,7 +30,7 @@ struct FreeDendrite {
   }
   static Case scene(int flight_steps) {
     Case c = test::free_space(1);
-    c.shape = "dendrite";
+    c.shape = Shape::dendrite;
     c.n_spheres = 20;
     c.domain_m = {1.0, 1.0, 10.0};
     c.gravity_m_s2 = 9.81;

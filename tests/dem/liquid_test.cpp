@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "case_file.hpp"
+#include "resolve.hpp"
 #include "drag.hpp"
 #include "grain.hpp"
 #include "hydro.hpp"
@@ -30,7 +31,7 @@ Case sphere_in(const std::string& fluid) {
   c.density_kg_m3 = 1391;
   c.domain_m = {0.1, 0.1, 10.0};
   c.gravity_m_s2 = 9.81;
-  c.fluid = fluid;
+  c.fluid = test::named<Fluid>(fluid);
   c.hindered = false;
   resolve_liquid(c);
   return c;
@@ -60,7 +61,7 @@ TEST(LiquidTest, DragStepIsExactAtAnyRelaxationTime) {
   // rounding only.
   for (double ratio : {0.1, 10.0, 1000.0}) {
     Case c = sphere_in("glycerol");
-    c.drag_law = "stokes";
+    c.drag_law = DragLaw::stokes;
     const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.d_env_m, 3));
     const double beta = 3 * kPi * c.fluid_viscosity_pa_s * c.d_env_m, tau = l.translational_mass / beta;
     c.dt_s = ratio * tau;
@@ -96,7 +97,7 @@ TEST(LiquidTest, GrainRestsOnTheFloorUnderItsBuoyantWeight) {
 // static overlap of a resting grain stay those of the physical grain.
 TEST(InertiaScaleTest, ScalesTheRelaxationTimeAndTheStepNotTheForces) {
   Case c = sphere_in("glycerol");
-  c.drag_law = "stokes";  // linear: the exact drag step gives v(t) in closed form
+  c.drag_law = DragLaw::stokes;  // linear: the exact drag step gives v(t) in closed form
   const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.d_env_m, 3));
   const double beta = 3 * kPi * c.fluid_viscosity_pa_s * c.d_env_m, tau = l.translational_mass / beta;
   const double vt = l.buoyant_weight / beta;
@@ -144,11 +145,12 @@ TEST(InertiaScaleTest, IsCheckedAndHashNeutralAtOne) {
 // Rebound of a sphere hitting the floor at normal speed v through a liquid whose viscosity gives
 // the impact Stokes number st; measured just after it leaves the floor.
 double rebound(double st, double e_dry) {
-  Case c = sphere_in("custom");
-  c.fluid = "custom";
+  Case c = sphere_in("water");
+  c.fluid = Fluid::custom;
   c.fluid_density_kg_m3 = 1000;
   const double v = 0.1, cm = 0.5;
   c.fluid_viscosity_pa_s = (c.density_kg_m3 + cm * c.fluid_density_kg_m3) * c.d_env_m * v / (9 * st);
+  resolve_liquid(c);
   c.gravity_m_s2 = 0;  // the impact alone
   c.kn_n_m = 2e4;      // contact time << relaxation time: the drag takes < 0.1 % during contact at St >= 10
   c.restitution = e_dry;
@@ -189,7 +191,7 @@ double suspension_speed(double phi, bool hindered) {
   c.d_env_m = d;
   c.density_kg_m3 = 1391;
   c.gravity_m_s2 = 9.81;
-  c.fluid = "glycerol";
+  c.fluid = Fluid::glycerol;
   c.hindered = hindered;
   c.slab_height_d = a / d;  // one layer per slab: the slabs see the mean fraction exactly
   c.domain_m = {nx * a, nx * a, (nz + 20) * a};

@@ -22,7 +22,7 @@ using Eigen::Vector3d;
 
 Case periodic_box(int n) {
   Case c = test::free_space(n);
-  c.lateral = "periodic";
+  c.lateral = Lateral::periodic;
   c.domain_m = {0.035, 0.035, 0.05};  // 3 neighbour cells of 1.5 d for 7 mm spheres
   return c;
 }
@@ -32,7 +32,7 @@ Case periodic_box(int n) {
 TEST(PeriodicTest, ContactAcrossTheEdgeEqualsOneInside) {
   auto collide = [](double x_centre, const char* lateral) {
     Case c = periodic_box(2);
-    c.lateral = lateral;
+    c.lateral = test::named<Lateral>(lateral);
     c.restitution = 0.3;
     System s(c, make_sphere(c.d_env_m));
     s.initialise();

@@ -10,16 +10,25 @@
 #include <cmath>
 
 #include "case_file.hpp"
+#include "resolve.hpp"
 #include "grain.hpp"
 #include "run.hpp"
 #include "system.hpp"
 
 namespace grainpack::dem::test {
 
+// An enumerated case input by its name (throws on an unknown one: a test's typo fails loudly).
+template <class E>
+E named(const std::string& name) {
+  E e{};
+  if (!from_string(name, e)) throw std::invalid_argument("no such value: " + name);
+  return e;
+}
+
 // n spheres in a 5 cm box without gravity, drag or sleeping.
 inline Case free_space(int n) {
   Case c;
-  c.shape = "sphere";
+  c.shape = Shape::sphere;
   c.n_grains = n;
   c.domain_m = {0.05, 0.05, 0.05};
   c.gravity_m_s2 = 0;
@@ -60,7 +69,7 @@ struct SphereOnSleeper {
 
 // n dendrites of a few contact spheres, placed by random sequential addition in a box.
 inline std::unique_ptr<System> placed_dendrites(Case c, int n, int n_spheres, std::array<double, 3> domain, double theta_deg = 45) {
-  c.shape = "dendrite";
+  c.shape = Shape::dendrite;
   c.theta_deg = theta_deg;
   c.n_spheres = n_spheres;
   c.n_grains = n;
@@ -84,7 +93,7 @@ inline void expect_weight_only(System& s) {
 // bit-for-bit tests, in a few seconds.
 inline Case small_dendrite_case() {
   Case c;
-  c.shape = "dendrite";
+  c.shape = Shape::dendrite;
   c.n_spheres = 80;
   c.n_grains = 30;
   c.domain_m = {0.04, 0.04, 0.06};

@@ -135,7 +135,7 @@ TEST(ThreadsTest, RecordsMergedOnTheThreadsAreThoseOfTheSerialMerge) {
 // stretch of every per-grain array: the same poses, the labels sorted by (wrapped) x.
 TEST(ThreadsTest, NumberingByXRelabelsThePlacementInLateralOrder) {
   Case c = test::free_space(60);
-  c.lateral = "periodic";
+  c.lateral = Lateral::periodic;
   c.gravity_m_s2 = 9.81;
   auto placed = [&](bool by_x) {
     Case k = c;

@@ -159,7 +159,9 @@ set_tests_properties(regression.cli_lookup_full_precision PROPERTIES LABELS regr
 # The DEM's reference trajectories: short cases (spheres, dendrites, globular grains; walled and
 # periodic; glycerol, water, air and the paper's dry model; sleeping on and off; multirate flight;
 # inertia_scale 10; one and two threads) must end in the recorded state bit for bit.
-add_test(NAME regression.dem_reference_trajectories
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem_reference/check.py $<TARGET_FILE:gp_dem>
-          ${CMAKE_CURRENT_BINARY_DIR}/dem_reference)
-set_tests_properties(regression.dem_reference_trajectories PROPERTIES LABELS "regression;dem" TIMEOUT 300)
+if(GRAINPACK_BUILD_PRECOMPUTE)
+  add_test(NAME regression.dem_reference_trajectories
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem_reference/check.py $<TARGET_FILE:gp_dem>
+            ${CMAKE_CURRENT_BINARY_DIR}/dem_reference)
+  set_tests_properties(regression.dem_reference_trajectories PROPERTIES LABELS "regression;dem" TIMEOUT 300)
+endif()
