@@ -35,7 +35,7 @@ for t in $targets; do
     # shellcheck disable=SC2086
     table) $cxx $inc fuzz/fuzz_table.cpp $core -o "$out/fuzz_table" ;;
     # shellcheck disable=SC2086
-    dem_case) $cxx $inc fuzz/fuzz_dem_case.cpp precompute/dem/case_file.cpp precompute/dem/liquid.cpp precompute/dem/drag.cpp $core \
+    dem_case) $cxx $inc fuzz/fuzz_dem_case.cpp precompute/dem/case_file.cpp precompute/dem/resolve.cpp precompute/dem/liquid.cpp precompute/dem/drag.cpp $core \
                 -o "$out/fuzz_dem_case" ;;
     # (the demo reads cases through its own code; the library it links is the built one)
     # shellcheck disable=SC2086

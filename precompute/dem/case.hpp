@@ -25,6 +25,20 @@ enum class StopScope { all, omega };
 // Each enum's names as a case file writes them, in declaration order.
 template <class E>
 const std::vector<const char*>& enum_names();
+template <>
+const std::vector<const char*>& enum_names<Shape>();
+template <>
+const std::vector<const char*>& enum_names<Lateral>();
+template <>
+const std::vector<const char*>& enum_names<Fluid>();
+template <>
+const std::vector<const char*>& enum_names<Lubrication>();
+template <>
+const std::vector<const char*>& enum_names<Release>();
+template <>
+const std::vector<const char*>& enum_names<StopScope>();
+template <>
+const std::vector<const char*>& enum_names<DragLaw>();
 template <class E>
 std::string to_string(E e) { return enum_names<E>()[static_cast<std::size_t>(e)]; }
 // The value named s; false (e untouched) if none is.
