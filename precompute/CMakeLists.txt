@@ -11,7 +11,7 @@ set_target_properties(VORO::voro++ PROPERTIES IMPORTED_LOCATION ${VORO_LIBRARY}
 add_library(grainpack_dem STATIC dem/grain.cpp dem/case_file.cpp dem/system.cpp dem/measure.cpp dem/run.cpp
   dem/placement.cpp dem/neighbours.cpp dem/contact.cpp dem/integrate.cpp dem/free_flight.cpp dem/checkpoint.cpp
   dem/liquid.cpp dem/drag.cpp dem/collective.cpp dem/lubrication.cpp dem/threads.cpp dem/boundary.cpp dem/springs.cpp dem/poses.cpp
-  dem/resolve.cpp)
+  dem/resolve.cpp dem/run_rules.cpp)
 target_include_directories(grainpack_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/dem)
 target_link_libraries(grainpack_dem PUBLIC grainpack::internal grainpack_inputs Eigen3::Eigen OpenMP::OpenMP_CXX VORO::voro++)
 target_compile_options(grainpack_dem PRIVATE -Wall -Wextra)

@@ -31,9 +31,12 @@
 
 #include "git_version.h"
 #include "keyvalue.hpp"
+#include <nlohmann/json.hpp>
+
 #include "dem/case_file.hpp"
 #include "dem/liquid.hpp"
 #include "dem/run.hpp"
+#include "dem/run_rules.hpp"
 #include "grainpack/version.h"
 #include "table.hpp"
 
@@ -202,52 +205,13 @@ double st_of(const dem::Case& c) {
   return 2.0 * c.gravity_m_s2 * c.drag_time_s * c.drag_time_s / c.d_env_m;
 }
 
-// A run counts when it stopped at rest, or at its time limit with at most this fraction of its
-// grains still moving (rattlers that never sleep; the same rule as scripts/experiments_csv.py),
-// or at its time limit on a plateau: g_omega moved by less than its own standard error over the
-// last fifth of the simulated time. At St <= 1 the bed never sleeps whole: the equilibrium checks
-// wake it in waves that settle again, so the awake count at the stop says only where in a wave it
-// fell, and the trace says whether g still moves.
-constexpr double kMaxAwakeAtTimeLimit = 0.05;
-constexpr double kPlateauWindow = 0.2;
+using dem::RunState;
 
-// g_omega's change over the last kPlateauWindow of a run's trace (NAN without one).
-double plateau_drift(const std::string& prefix, double g_final) {
-  std::ifstream in(prefix + ".trace.tsv");
-  std::vector<std::pair<double, double>> tg;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    double t, step, awake, ke, gv;
-    if (ls >> t >> step >> awake >> ke >> gv) tg.emplace_back(t, gv);
-  }
-  if (tg.size() < 5) return NAN;
-  const double t_from = (1 - kPlateauWindow) * tg.back().first;
-  for (const auto& [t, gv] : tg)
-    if (t >= t_from) return g_final - gv;
-  return NAN;
-}
-
-enum class RunState { none, counts, not_counted };  // no result yet; a result that counts; one that does not
-
-// The state of the run at prefix; for a result that does not count, why in `why`.
+// The state of the run at prefix (dem/run_rules.hpp); for a result that does not count, why in `why`.
 RunState run_state(const std::string& prefix, double& g, double& se, double& chi, std::string& status, std::string& why) {
-  double awake = 0;
-  if (!dem::read_result_g(prefix + ".result.json", g, se, chi, status, &awake)) return RunState::none;
-  if (status == "equilibrium" || status == "omega_equilibrium") return RunState::counts;
-  if (status == "time_limit") {
-    if (awake <= kMaxAwakeAtTimeLimit) return RunState::counts;
-    const double drift = plateau_drift(prefix, g);
-    if (std::abs(drift) <= se) return RunState::counts;
-    char b[160];
-    std::snprintf(b, sizeof b, "time_limit with %.1f %% of the grains awake and g_omega %+.4f over the last fifth (se %.4f)",
-                  100 * awake, drift, se);
-    why = b;
-    return RunState::not_counted;
-  }
-  why = "status " + status;
-  return RunState::not_counted;
+  const dem::RunVerdict v = dem::judge_run(prefix);
+  g = v.g, se = v.g_se, chi = v.chi, status = v.status, why = v.why;
+  return v.state;
 }
 
 // Whether the file at path holds text but for its producer and date lines (which say when and by
@@ -267,62 +231,67 @@ bool same_but_provenance(const std::string& path, const std::string& text) {
   return strip(old.str()) == strip(text);
 }
 
-void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string& command) {
-  const std::size_t ns = n_st(s), na = s.shapes.size();
-  std::vector<double> chi(na, -1), lst_raw(ns, NAN);
-  std::vector<std::vector<double>> g_raw(na * ns);
+// The runs that count, by node: each shape's chi, each St node's log10 St, the g of every replica.
+struct NodeRuns {
+  std::vector<double> chi, log10_st;
+  std::vector<std::vector<double>> g;  // [shape * n_st + node]
   bool liquid = false;
+};
+
+NodeRuns collect_node_runs(const Sweep& s, const std::vector<Job>& jobs) {
+  const std::size_t ns = n_st(s), na = s.shapes.size();
+  NodeRuns r{std::vector<double>(na, -1), std::vector<double>(ns, NAN), std::vector<std::vector<double>>(na * ns), false};
   for (const auto& j : jobs) {
     const dem::Case c = case_of(s, j);
-    double gv, se, ch;
+    double g, se, chi;
     std::string status, why;
-    const RunState state = run_state(c.output_prefix, gv, se, ch, status, why);
+    const RunState state = run_state(c.output_prefix, g, se, chi, status, why);
     if (state != RunState::counts) {
       if (state == RunState::not_counted) std::fprintf(stderr, "skipping %s: %s\n", j.name.c_str(), why.c_str());
       continue;
     }
-    liquid = dem::has_liquid(c);
-    chi[j.shape] = ch;
+    r.liquid = dem::has_liquid(c);
+    r.chi[j.shape] = chi;
     // log10 St to 1e-9: the groups' St comes back from a viscosity solve with rounding noise,
     // and a node given as stokes_number = 10 should read 1, not 0.9999999999999991.
     const double l = std::round(std::log10(st_of(c)) * 1e9) / 1e9;
-    if (std::isfinite(lst_raw[j.st]) && std::abs(lst_raw[j.st] - l) > 1e-6)
-      throw std::runtime_error("St node " + std::to_string(j.st) + " has St = " + std::to_string(std::pow(10, lst_raw[j.st])) +
+    double& node = r.log10_st[j.st];
+    if (std::isfinite(node) && std::abs(node - l) > 1e-6)
+      throw std::runtime_error("St node " + std::to_string(j.st) + " has St = " + std::to_string(std::pow(10, node)) +
                                " for one shape and " + std::to_string(std::pow(10, l)) + " for '" + s.shapes[j.shape] +
                                "': a table node needs one St for every shape (give it by stokes_number)");
-    lst_raw[j.st] = l;
-    g_raw[j.shape * ns + j.st].push_back(gv);
+    node = l;
+    r.g[j.shape * n_st(s) + j.st].push_back(g);
   }
-  // St nodes in increasing St (the sweep file may list them in any order).
-  std::vector<std::size_t> st_order(ns);
-  for (std::size_t b = 0; b < ns; ++b) st_order[b] = b;
-  for (std::size_t b = 0; b < ns; ++b)
-    if (!std::isfinite(lst_raw[b])) throw std::runtime_error("no finished result at St node " + std::to_string(b));
-  std::sort(st_order.begin(), st_order.end(), [&](auto x, auto y) { return lst_raw[x] < lst_raw[y]; });
-  std::vector<double> lst(ns);
-  std::vector<std::vector<double>> g(na * ns);
-  for (std::size_t a = 0; a < na; ++a)
-    for (std::size_t b = 0; b < ns; ++b) {
-      lst[b] = lst_raw[st_order[b]];
-      g[a * ns + b] = g_raw[a * ns + st_order[b]];
-    }
-  // Order the shapes by chi; every node needs at least one finished replica.
-  std::vector<std::size_t> order;
-  for (std::size_t a = 0; a < na; ++a) order.push_back(a);
-  std::sort(order.begin(), order.end(), [&](auto x, auto y) { return chi[x] < chi[y]; });
+  return r;
+}
+
+// The nodes into a table: shapes by chi, St nodes by St, each node's replica mean, sd and count.
+// st_order and shape_order: the nodes' places in the sweep file, in the table's order.
+detail::TableData table_of(const Sweep& s, const NodeRuns& r, std::vector<std::size_t>& shape_order, std::vector<std::size_t>& st_order) {
+  const std::size_t ns = n_st(s), na = s.shapes.size();
+  st_order.resize(ns);
+  for (std::size_t b = 0; b < ns; ++b) {
+    st_order[b] = b;
+    if (!std::isfinite(r.log10_st[b])) throw std::runtime_error("no finished result at St node " + std::to_string(b));
+  }
+  std::sort(st_order.begin(), st_order.end(), [&](auto x, auto y) { return r.log10_st[x] < r.log10_st[y]; });
+  shape_order.resize(na);
+  for (std::size_t a = 0; a < na; ++a) shape_order[a] = a;
+  std::sort(shape_order.begin(), shape_order.end(), [&](auto x, auto y) { return r.chi[x] < r.chi[y]; });
   detail::TableData t;
-  for (std::size_t a : order) {
-    if (chi[a] < 0) throw std::runtime_error("no finished result for '" + s.shapes[a] + "'");
-    t.chi.push_back(chi[a]);
+  for (std::size_t a : shape_order) {
+    if (r.chi[a] < 0) throw std::runtime_error("no finished result for '" + s.shapes[a] + "'");
+    t.chi.push_back(r.chi[a]);
   }
-  t.log10_st = lst;
+  for (std::size_t b : st_order) t.log10_st.push_back(r.log10_st[b]);
   t.g.assign(na * ns, 0);
   t.g_std.assign(na * ns, 0);
   t.n_runs.assign(na * ns, 0);
   for (std::size_t i = 0; i < na; ++i)
     for (std::size_t b = 0; b < ns; ++b) {
-      const auto& v = g[order[i] * ns + b];
-      if (v.empty()) throw std::runtime_error("no finished result for '" + s.shapes[order[i]] + "' at St node " + std::to_string(b));
+      const auto& v = r.g[shape_order[i] * ns + st_order[b]];
+      if (v.empty()) throw std::runtime_error("no finished result for '" + s.shapes[shape_order[i]] + "' at St node " + std::to_string(b));
       double m = 0, q = 0;
       for (double x : v) m += x;
       m /= v.size();
@@ -334,8 +303,14 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
     }
   t.log10_st_lo = ns == 1 ? s.extent_lo : t.log10_st.front();
   t.log10_st_hi = ns == 1 ? s.extent_hi : t.log10_st.back();
+  return t;
+}
+
+// The table's header: what it holds, how it was made, by which build and command.
+void describe_table(detail::TableData& t, const Sweep& s, bool liquid, const std::vector<std::size_t>& shape_order,
+                    const std::vector<std::size_t>& st_order, const std::string& command) {
   std::string shapes;
-  for (std::size_t a : order) shapes += (shapes.empty() ? "" : "; ") + s.shapes[a];
+  for (std::size_t a : shape_order) shapes += (shapes.empty() ? "" : "; ") + s.shapes[a];
   std::string base;
   for (char ch : s.base_text) base += ch == '\n' ? std::string(" | ") : std::string(1, ch);
   char date[32];
@@ -356,24 +331,31 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
   std::string nodes;
   for (std::size_t b : st_order) nodes += (nodes.empty() ? "" : "; ") + (s.st_nodes.empty() ? std::string("base") : s.st_nodes[b]);
   const std::vector<std::pair<std::string, std::string>> rest = {
-            {"shapes", shapes},
-            {"st_nodes", nodes},
-            {"seeds", "1.." + std::to_string(s.replicas)},
-            {"dem_base_case", base},
-            {"producer", std::string("gp_sweep, libgrainpack ") + GP_VERSION_STRING + " git " + GRAINPACK_GIT_DESCRIBE},
-            {"command", command},
-            {"date", date}};
+      {"shapes", shapes},
+      {"st_nodes", nodes},
+      {"seeds", "1.." + std::to_string(s.replicas)},
+      {"dem_base_case", base},
+      {"producer", std::string("gp_sweep, libgrainpack ") + GP_VERSION_STRING + " git " + GRAINPACK_GIT_DESCRIBE},
+      {"command", command},
+      {"date", date}};
   t.meta.insert(t.meta.end(), rest.begin(), rest.end());
-  if (ns == 1) t.meta.push_back({"st_dependence", "one St node: the table is flat in St over log10_st_extent (the paper: weak St dependence at low St)"});
+  if (st_order.size() == 1) t.meta.push_back({"st_dependence", "one St node: the table is flat in St over log10_st_extent (the paper: weak St dependence at low St)"});
+}
+
+void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string& command) {
+  const NodeRuns runs = collect_node_runs(s, jobs);
+  std::vector<std::size_t> shape_order, st_order;
+  detail::TableData t = table_of(s, runs, shape_order, st_order);
+  describe_table(t, s, runs.liquid, shape_order, st_order, command);
   // A table whose data and header are those already on disk is left as it is: rerunning a finished
   // sweep (a resumed worker does) must not turn a shipped table's checksum over its date alone.
   const std::string text = detail::format_table(t);
   if (same_but_provenance(s.table_path, text)) {
-    std::printf("%s: up to date (%zu chi x %zu St nodes), left as it is\n", s.table_path.c_str(), na, ns);
+    std::printf("%s: up to date (%zu chi x %zu St nodes), left as it is\n", s.table_path.c_str(), t.chi.size(), t.log10_st.size());
     return;
   }
   detail::write_file_atomic(s.table_path, text);
-  std::printf("wrote %s: %zu chi x %zu St nodes\n", s.table_path.c_str(), na, ns);
+  std::printf("wrote %s: %zu chi x %zu St nodes\n", s.table_path.c_str(), t.chi.size(), t.log10_st.size());
 }
 
 // A table of the nodes finished so far, for inspection (leave-one-out, pictures) while a sweep
@@ -442,6 +424,82 @@ class JobLock {
   int fd_ = -1;
 };
 
+// Each job with its state: done (g and status; whether it counts), started (a checkpoint), or to do.
+void list_jobs(const Sweep& s, const std::vector<Job>& jobs, bool json) {
+  int done = 0;
+  for (const auto& j : jobs) {
+    const dem::Case c = case_of(s, j);
+    const dem::RunVerdict v = dem::judge_run(c.output_prefix);
+    const char* state = v.state != RunState::none ? "done" : fs::exists(c.output_prefix + ".ckpt") ? "started" : "to_do";
+    done += v.state != RunState::none;
+    if (json) {
+      nlohmann::ordered_json o = {{"name", j.name}, {"state", state}, {"counts", v.state == RunState::counts}, {"prefix", c.output_prefix}};
+      if (v.state != RunState::none) {
+        o["g"] = v.g, o["g_se"] = v.g_se, o["chi"] = v.chi, o["status"] = v.status, o["code_version"] = v.code_version;
+        if (!v.why.empty()) o["why"] = v.why;
+      }
+      std::printf("%s\n", o.dump().c_str());
+    } else if (v.state != RunState::none) {
+      std::printf("%-40s done  g = %.4f  %s%s\n", j.name.c_str(), v.g, v.status.c_str(),
+                  v.state == RunState::counts ? "" : ("  NOT COUNTED: " + v.why + " (delete its result to rerun)").c_str());
+    } else {
+      std::printf("%-40s %s\n", j.name.c_str(), state[0] == 's' ? "started" : "to do");
+    }
+  }
+  if (!json) std::printf("%d of %zu jobs done\n", done, jobs.size());
+}
+
+// This rank's jobs (job k on rank k mod size), each under its lock. A job that stops on an error
+// (a blow-up, a failed placement) is reported and skipped; the others still run. Returns the
+// number that failed.
+int run_jobs(const std::vector<Job>& jobs, const Sweep& s, int rank, int size) {
+  int failed = 0;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (static_cast<int>(k % size) != rank) continue;
+    const dem::Case c = case_of(s, jobs[k]);
+    try {
+      const std::string result = c.output_prefix + ".result.json";
+      bool done_before = fs::exists(result);
+      std::optional<JobLock> lock;  // a finished job is only read: no lock
+      if (!done_before) {
+        lock.emplace(c.output_prefix + ".lock");
+        if (!lock->held()) {
+          std::fprintf(stderr, "[rank %d] job %zu/%zu %s: running in another process, skipped\n", rank, k + 1, jobs.size(), jobs[k].name.c_str());
+          continue;
+        }
+        done_before = fs::exists(result);  // finished by another process meanwhile
+      }
+      if (!done_before) std::fprintf(stderr, "[rank %d] job %zu/%zu %s\n", rank, k + 1, jobs.size(), jobs[k].name.c_str());
+      const auto r = dem::run_case(c, true);
+      std::fprintf(stderr, done_before ? "[rank %d] %s: done before (%s, g = %.4f)\n" : "[rank %d] %s: %s g = %.4f\n", rank,
+                   jobs[k].name.c_str(), r.status.c_str(), r.omega.g);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "[rank %d] %s: FAILED: %s\n", rank, jobs[k].name.c_str(), e.what());
+      ++failed;
+    }
+  }
+  if (failed > 0) std::fprintf(stderr, "[rank %d] %d job(s) failed; their checkpoints are kept\n", rank, failed);
+  return failed;
+}
+
+// gp_sweep table (or the end of a run): the table once every job is done, or (--partial) the
+// nodes finished so far; rank 0 writes it.
+void write_table(const Sweep& s, const std::vector<Job>& all_jobs, const std::string& cmd, const std::string& sweep_path,
+                 const std::string& partial_out, int rank) {
+  if (rank != 0) return;
+  if (cmd == "table" && !partial_out.empty()) {
+    make_partial_table(s, all_jobs, partial_out, "gp_sweep table " + sweep_path + " --partial " + partial_out);
+    return;
+  }
+  if (s.table_path.empty()) throw std::runtime_error(sweep_path + ": no table key: nothing to write");
+  int left = 0;
+  for (const auto& j : all_jobs) left += !fs::exists(case_of(s, j).output_prefix + ".result.json");
+  if (cmd == "run" && left > 0)
+    std::fprintf(stderr, "table not written: %d of %zu jobs of the sweep to do\n", left, all_jobs.size());
+  else
+    make_table(s, all_jobs, std::string("gp_sweep table ") + sweep_path);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -468,6 +526,10 @@ int main(int argc, char** argv) {
   app.get_subcommand("run")->add_option("--only", only, "run only the jobs whose name contains one of these (repeatable); "
                                                         "the table is written once every job is done");
   app.get_subcommand("list")->add_option("--only", only, "list only the jobs whose name contains one of these");
+  bool list_json = false;
+  app.get_subcommand("list")->add_flag("--json", list_json,
+                                       "one JSON object a line per job: name, state (done | started | to_do), counts, g, g_se, chi, "
+                                       "status, why (not counted), code_version, prefix; scripts read which runs count from it");
   std::string partial_out;
   app.get_subcommand("table")->add_option("--partial", partial_out,
                                           "write a table of the nodes finished so far to this file instead (for inspection)");
@@ -496,77 +558,14 @@ int main(int argc, char** argv) {
       case_of(s, *it);  // the text parses
       std::printf("%s", it->text.c_str());
     }
-    if (cmd == "list" && rank == 0) {
-      // Each job with its state: done (g and status), started (a checkpoint), or to do.
-      int done = 0;
-      for (const auto& j : jobs) {
-        const dem::Case c = case_of(s, j);
-        double gv, se, ch;
-        std::string status, why;
-        const RunState state = run_state(c.output_prefix, gv, se, ch, status, why);
-        if (state != RunState::none) {
-          std::printf("%-40s done  g = %.4f  %s%s\n", j.name.c_str(), gv, status.c_str(),
-                      state == RunState::counts ? "" : ("  NOT COUNTED: " + why + " (delete its result to rerun)").c_str());
-          ++done;
-        } else {
-          std::printf("%-40s %s\n", j.name.c_str(), fs::exists(c.output_prefix + ".ckpt") ? "started" : "to do");
-        }
-      }
-      std::printf("%d of %zu jobs done\n", done, jobs.size());
-    }
+    if (cmd == "list" && rank == 0) list_jobs(s, jobs, list_json);
     if (cmd == "run") {
-      // A job that stops on an error (a blow-up, a failed placement) is reported and skipped;
-      // the others still run, and the sweep exits non-zero at the end.
-      int failed = 0;
-      for (std::size_t k = 0; k < jobs.size(); ++k) {
-        if (static_cast<int>(k % size) != rank) continue;
-        const dem::Case c = case_of(s, jobs[k]);
-        try {
-          const std::string result = c.output_prefix + ".result.json";
-          bool done_before = fs::exists(result);
-          std::optional<JobLock> lock;  // a finished job is only read: no lock
-          if (!done_before) {
-            lock.emplace(c.output_prefix + ".lock");
-            if (!lock->held()) {
-              std::fprintf(stderr, "[rank %d] job %zu/%zu %s: running in another process, skipped\n", rank, k + 1, jobs.size(),
-                           jobs[k].name.c_str());
-              continue;
-            }
-            done_before = fs::exists(result);  // finished by another process meanwhile
-          }
-          if (!done_before) std::fprintf(stderr, "[rank %d] job %zu/%zu %s\n", rank, k + 1, jobs.size(), jobs[k].name.c_str());
-          const auto r = dem::run_case(c, true);
-          std::fprintf(stderr, done_before ? "[rank %d] %s: done before (%s, g = %.4f)\n" : "[rank %d] %s: %s g = %.4f\n", rank,
-                       jobs[k].name.c_str(), r.status.c_str(), r.omega.g);
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "[rank %d] %s: FAILED: %s\n", rank, jobs[k].name.c_str(), e.what());
-          ++failed;
-        }
-      }
-      if (failed > 0) {
-        std::fprintf(stderr, "[rank %d] %d job(s) failed; their checkpoints are kept\n", rank, failed);
-        rc = 3;
-      }
+      if (run_jobs(jobs, s, rank, size) > 0) rc = 3;
 #ifdef GRAINPACK_HAVE_MPI
       MPI_Barrier(MPI_COMM_WORLD);
 #endif
     }
-    if (cmd == "table" && !partial_out.empty()) {
-      if (rank == 0) make_partial_table(s, all_jobs, partial_out, "gp_sweep table " + sweep_path + " --partial " + partial_out);
-#ifdef GRAINPACK_HAVE_MPI
-      MPI_Finalize();
-#endif
-      return 0;
-    }
-    if (cmd == "table" && s.table_path.empty()) throw std::runtime_error(sweep_path + ": no table key: nothing to write");
-    if ((cmd == "table" || (cmd == "run" && !s.table_path.empty())) && rank == 0) {
-      int left = 0;
-      for (const auto& j : all_jobs) left += !fs::exists(case_of(s, j).output_prefix + ".result.json");
-      if (cmd == "run" && left > 0)
-        std::fprintf(stderr, "table not written: %d of %zu jobs of the sweep to do\n", left, all_jobs.size());
-      else
-        make_table(s, all_jobs, std::string("gp_sweep table ") + sweep_path);
-    }
+    if (cmd == "table" || (cmd == "run" && !s.table_path.empty())) write_table(s, all_jobs, cmd, sweep_path, partial_out, rank);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gp_sweep: %s\n", e.what());
     rc = 1;

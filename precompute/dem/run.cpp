@@ -265,47 +265,70 @@ bool read_result_g(const std::string& path, double& g, double& g_se, double& chi
   return result_g(j, g, g_se, chi, status);
 }
 
-RunResult run_case(const Case& c, bool quiet) {
-  const std::string result_path = c.output_prefix + ".result.json";
-  const std::string ckpt = c.output_prefix + ".ckpt";
+namespace {
+
+// A finished result, reused only for the case it was computed for (one read of the file: its
+// case hash, "" if written before v2, then its numbers).
+RunResult finished_result(const Case& c, const std::string& result_path, bool quiet) {
   RunResult r;
-  if (std::filesystem::exists(result_path)) {
-    // A result is reused only for the case it was computed for.
-    // One read of the file: its case hash ("" if written before v2), then its numbers.
-    const nlohmann::json j = read_result_json(result_path);
-    const std::string want = case_hash_text(c), have = j.value("case_hash", "");
-    if (have != want && have != hash_text(legacy_case_hash(c)))
-      throw std::runtime_error(result_path + ": result of " +
-                               (have.empty() ? std::string("an older gp_dem without a case hash") : "another case (hash " + have + ")") +
-                               ", not of this case (hash " + want + "): delete it to rerun");
-    std::string st;
-    if (!result_g(j, r.omega.g, r.omega.g_se, r.chi, st))
-      throw std::runtime_error(result_path + ": unreadable result file (delete it to rerun)");
-    r.status = st;
-    if (!quiet) std::fprintf(stderr, "%s: already done (g = %.4f)\n", result_path.c_str(), r.omega.g);
-    return r;
-  }
-  const auto t0 = Clock::now();
-  System sys(c, make_template(c));
-  if (std::filesystem::exists(ckpt)) {
-    sys.load(ckpt);
-    r.resumed = true;
-    if (!quiet) std::fprintf(stderr, "resumed %s at step %lld (t = %.4f s)\n", ckpt.c_str(), (long long)sys.stats().steps, sys.stats().time);
-  } else {
-    sys.initialise();
-  }
-  const double weight = sys.buoyant_weight();
-  const double wall_before = sys.stats().wall_s;  // of the processes before this one (resumed)
-  Trace trace(c, sys, r.resumed);
+  const nlohmann::json j = read_result_json(result_path);
+  const std::string want = case_hash_text(c), have = j.value("case_hash", "");
+  if (have != want && have != hash_text(legacy_case_hash(c)))
+    throw std::runtime_error(result_path + ": result of " +
+                             (have.empty() ? std::string("an older gp_dem without a case hash") : "another case (hash " + have + ")") +
+                             ", not of this case (hash " + want + "): delete it to rerun");
+  std::string st;
+  if (!result_g(j, r.omega.g, r.omega.g_se, r.chi, st)) throw std::runtime_error(result_path + ": unreadable result file (delete it to rerun)");
+  r.status = st;
+  if (!quiet) std::fprintf(stderr, "%s: already done (g = %.4f)\n", result_path.c_str(), r.omega.g);
+  return r;
+}
+
+// The equilibrium check on every grain in scope (stop_scope = omega: those below z_stop); wakes
+// any that is not balanced. Returns how many were not.
+int wake_unbalanced(System& sys, const Case& c, double z_stop, bool quiet) {
+  const int n = c.n_grains;
+  const bool omega_scope = c.stop_scope == StopScope::omega;
+  const auto F = sys.unbalanced_forces();
+  int woken = 0, woken_all = 0;
+  std::vector<std::uint8_t> wake(n, 0);
+  for (int g = 0; g < n; ++g)
+    if ((!omega_scope || sys.bodies()[g].x.z() < z_stop) && F[g].norm() > 2.0 * c.sleep_force_fraction * sys.buoyant_weight()) {
+      wake[g] = 1;
+      ++woken;
+      // With friction a grain's load depends on how its neighbours came to rest: they settle
+      // again together, else each pass rebalances one grain against frozen neighbours.
+      if (c.friction > 0)
+        for (int b : sys.neighbours(g)) wake[b] = 1;
+    }
+  for (int g = 0; g < n; ++g)
+    if (wake[g]) {
+      sys.bodies()[g].asleep = 0;
+      sys.bodies()[g].calm_steps = 0;
+      ++woken_all;
+    }
+  if (woken > 0 && !quiet) std::fprintf(stderr, "equilibrium check: woke %d unbalanced grains (%d with their neighbours)\n", woken, woken_all);
+  return woken;
+}
+
+void print_progress(const System& sys, double elapsed_s, double t_start) {
+  // No time-left estimate: neither the share of grains asleep nor a fall time tracks what is
+  // left (they read 52-117 s, then 6260 s, then 3 s in a 580 s run). The simulated-time rate
+  // and the kinetic energy say how it goes.
+  std::fprintf(stderr, "[%6.0f s] t_sim=%.3f s step=%lld awake=%d/%d KE=%.3g J overlap_max=%.2f%% rate=%.3g sim-s/wall-s\n", elapsed_s,
+               sys.stats().time, (long long)sys.stats().steps, sys.n_awake(), static_cast<int>(sys.bodies().size()), sys.kinetic_energy(),
+               100 * sys.stats().max_overlap_frac, elapsed_s > 0 ? (sys.stats().time - t_start) / elapsed_s : 0.0);
+}
+
+// Steps the system to rest (its status then "equilibrium" or "omega_equilibrium") or to the time
+// limit ("time_limit"), with traces, checkpoints and progress lines on the way.
+std::string settle(System& sys, const Case& c, Trace& trace, Clock::time_point t0, double wall_before, bool quiet) {
+  const std::string ckpt = c.output_prefix + ".ckpt";
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
   const double t_start = sys.stats().time;  // simulated time at this process's start (resumed runs)
-  const int n = c.n_grains;
-  // The grains whose rest ends the run: all, or (stop_scope = omega) those below z_stop.
   const bool omega_scope = c.stop_scope == StopScope::omega;
   const double z_stop = stop_height(c);
-  auto in_scope = [&](int g) { return !omega_scope || sys.bodies()[g].x.z() < z_stop; };
   auto scope_at_rest = [&] { return omega_scope ? region_settled(sys, z_stop) : sys.at_rest(); };
-  r.status = omega_scope ? "omega_equilibrium" : "equilibrium";
   // Without sleeping a failed check wakes no one, and the kinetic energy that passed it stays low:
   // the next check waits sleep_steps steps (checking every step costs a full list build each).
   std::int64_t next_check_step = 0;
@@ -314,34 +337,10 @@ RunResult run_case(const Case& c, bool quiet) {
     // free flights' boundaries the fliers are ahead).
     const bool sync = sys.synchronous();
     if (sync && sys.stats().steps >= next_check_step && scope_at_rest()) {
-      // Mechanical equilibrium check on every grain in scope; wake any that is not balanced.
-      const auto F = sys.unbalanced_forces();
-      int woken = 0;
-      std::vector<std::uint8_t> wake(n, 0);
-      for (int g = 0; g < n; ++g)
-        if (in_scope(g) && F[g].norm() > 2.0 * c.sleep_force_fraction * weight) {
-          wake[g] = 1;
-          ++woken;
-          // With friction a grain's load depends on how its neighbours came to rest: they settle
-          // again together, else each pass rebalances one grain against frozen neighbours.
-          if (c.friction > 0)
-            for (int b : sys.neighbours(g)) wake[b] = 1;
-        }
-      int woken_all = 0;
-      for (int g = 0; g < n; ++g)
-        if (wake[g]) {
-          sys.bodies()[g].asleep = 0;
-          sys.bodies()[g].calm_steps = 0;
-          ++woken_all;
-        }
-      if (woken == 0) break;
+      if (wake_unbalanced(sys, c, z_stop, quiet) == 0) return omega_scope ? "omega_equilibrium" : "equilibrium";
       if (!c.sleep) next_check_step = sys.stats().steps + c.sleep_steps;
-      if (!quiet) std::fprintf(stderr, "equilibrium check: woke %d unbalanced grains (%d with their neighbours)\n", woken, woken_all);
     }
-    if (sync && sys.stats().time >= c.max_time_s) {
-      r.status = "time_limit";
-      break;
-    }
+    if (sync && sys.stats().time >= c.max_time_s) return "time_limit";
     sys.step();
     if (!sys.synchronous()) continue;
     trace.maybe_write(sys);
@@ -351,17 +350,16 @@ RunResult run_case(const Case& c, bool quiet) {
       last_ckpt = Clock::now();
     }
     if (!quiet && seconds_since(last_progress) > c.progress_wall_s) {
-      // No time-left estimate: neither the share of grains asleep nor a fall time tracks what is
-      // left (they read 52-117 s, then 6260 s, then 3 s in a 580 s run). The simulated-time rate
-      // and the kinetic energy say how it goes.
-      const double el = seconds_since(t0);
-      std::fprintf(stderr, "[%6.0f s] t_sim=%.3f s step=%lld awake=%d/%d KE=%.3g J overlap_max=%.2f%% rate=%.3g sim-s/wall-s\n", el,
-                   sys.stats().time, (long long)sys.stats().steps, sys.n_awake(), n, sys.kinetic_energy(),
-                   100 * sys.stats().max_overlap_frac, el > 0 ? (sys.stats().time - t_start) / el : 0.0);
+      print_progress(sys, seconds_since(t0), t_start);
       last_progress = Clock::now();
     }
   }
+}
+
+// The settled bed measured into r: g in Omega, the profile, the run's statistics.
+void measure_run(System& sys, const Case& c, RunResult& r) {
   const auto F = sys.unbalanced_forces();
+  const double weight = sys.buoyant_weight();
   double fmax = 0, fsum = 0;
   for (const auto& f : F) {
     fmax = std::max(fmax, f.norm() / weight);
@@ -376,29 +374,40 @@ RunResult run_case(const Case& c, bool quiet) {
   // The profile keeps 3 d from side walls; periodic, it spans the whole width.
   if (c.profile)
     r.profile = packing_profile(centres, t.volume, c.domain_m, periodic ? 0.0 : 3 * c.d_env_m, c.d_env_m, zmax + c.d_env_m, periodic);
-  r.chi = t.chi;
-  r.psi = t.psi;
-  r.d_env = t.d_env;
-  r.v_env = t.volume;
+  r.chi = t.chi, r.psi = t.psi, r.d_env = t.d_env, r.v_env = t.volume;
   r.n_spheres = static_cast<int>(t.spheres.size());
   r.sphere_inset = t.sphere_inset;
-  r.steps = sys.stats().steps;
-  r.sim_time = sys.stats().time;
-  r.wall_time = wall_before + seconds_since(t0);
-  r.dt = sys.dt();
-  r.max_overlap_frac = sys.stats().max_overlap_frac;
-  r.max_unbalanced = fmax;
-  r.mean_unbalanced = fsum / n;
-  r.wakeups = sys.stats().wakeups;
-  r.list_builds = sys.stats().list_builds;
-  r.flights = sys.stats().flights;
-  r.flights_cut_short = sys.stats().flights_cut_short;
-  r.far_pairs_found_touching = sys.stats().far_pairs_found_touching;
-  r.threaded_steps = sys.stats().threaded_steps;
-  r.contact_evals = sys.stats().contact_evals;
+  const Stats& st = sys.stats();
+  r.steps = st.steps, r.sim_time = st.time, r.dt = sys.dt(), r.max_overlap_frac = st.max_overlap_frac;
+  r.max_unbalanced = fmax, r.mean_unbalanced = fsum / c.n_grains;
+  r.wakeups = st.wakeups, r.list_builds = st.list_builds, r.flights = st.flights, r.flights_cut_short = st.flights_cut_short;
+  r.far_pairs_found_touching = st.far_pairs_found_touching, r.threaded_steps = st.threaded_steps, r.contact_evals = st.contact_evals;
   r.bed_height = zmax;
   r.awake_at_stop = sys.n_awake();
   r.final_state_hash = final_state_hash(sys.bodies());
+}
+
+}  // namespace
+
+RunResult run_case(const Case& c, bool quiet) {
+  const std::string result_path = c.output_prefix + ".result.json";
+  const std::string ckpt = c.output_prefix + ".ckpt";
+  if (std::filesystem::exists(result_path)) return finished_result(c, result_path, quiet);
+  RunResult r;
+  const auto t0 = Clock::now();
+  System sys(c, make_template(c));
+  if (std::filesystem::exists(ckpt)) {
+    sys.load(ckpt);
+    r.resumed = true;
+    if (!quiet) std::fprintf(stderr, "resumed %s at step %lld (t = %.4f s)\n", ckpt.c_str(), (long long)sys.stats().steps, sys.stats().time);
+  } else {
+    sys.initialise();
+  }
+  const double wall_before = sys.stats().wall_s;  // of the processes before this one (resumed)
+  Trace trace(c, sys, r.resumed);
+  r.status = settle(sys, c, trace, t0, wall_before, quiet);
+  measure_run(sys, c, r);
+  r.wall_time = wall_before + seconds_since(t0);
   if (c.vtk) write_vtk(sys, c.output_prefix);
   // The final state, for measuring other regions later (gp_dem measure CASE PREFIX.final.ckpt).
   sys.set_wall_time(r.wall_time);
@@ -406,15 +415,15 @@ RunResult run_case(const Case& c, bool quiet) {
   if (r.omega.n_cells == 0) {
     std::filesystem::remove(ckpt);
     throw std::runtime_error(c.output_prefix + ": Omega (z " + std::to_string(c.omega_m[4]) + " to " + std::to_string(c.omega_m[5]) +
-                             " m) holds no grain centre at the end of the run (highest centre z = " + std::to_string(zmax) +
+                             " m) holds no grain centre at the end of the run (highest centre z = " + std::to_string(r.bed_height) +
                              " m): nothing measured, no result written; move omega or add grains (final state in " +
                              c.output_prefix + ".final.ckpt)");
   }
   write_result(c, r, result_path);
   std::filesystem::remove(ckpt);
   if (!quiet)
-    std::fprintf(stderr, "%s: %s, g_omega = %.4f +- %.4f (%d cells), %lld steps, %.1f s wall\n", result_path.c_str(),
-                 r.status.c_str(), r.omega.g, r.omega.g_se, r.omega.n_cells, r.steps, r.wall_time);
+    std::fprintf(stderr, "%s: %s, g_omega = %.4f +- %.4f (%d cells), %lld steps, %.1f s wall\n", result_path.c_str(), r.status.c_str(),
+                 r.omega.g, r.omega.g_se, r.omega.n_cells, r.steps, r.wall_time);
   return r;
 }
 
