@@ -11,11 +11,14 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "dem/case_file.hpp"
 #include "dem/grain.hpp"
 #include "dem/liquid.hpp"
 #include "dem/measure.hpp"
 #include "dem/run.hpp"
+#include "dem/run_rules.hpp"
 #include "dem/system.hpp"
 #include "file_io.hpp"
 
@@ -141,6 +144,22 @@ int cmd_measure(Case c, const std::string& file, const std::vector<double>& omeg
   return 0;
 }
 
+// One JSON object a line per result: whether its run counts (dem/run_rules.hpp), and its numbers.
+int cmd_judge(const std::vector<std::string>& results) {
+  for (const auto& path : results) {
+    const std::string suffix = ".result.json";
+    const bool is_result = path.size() > suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+    const std::string prefix = is_result ? path.substr(0, path.size() - suffix.size()) : path;
+    const grainpack::dem::RunVerdict v = grainpack::dem::judge_run(prefix);
+    if (v.state == grainpack::dem::RunState::none) throw std::runtime_error(path + ": no result file with a measured g");
+    nlohmann::ordered_json o = {{"result", prefix + suffix}, {"counts", v.state == grainpack::dem::RunState::counts},
+                                {"g", v.g}, {"g_se", v.g_se}, {"chi", v.chi}, {"status", v.status}, {"code_version", v.code_version}};
+    if (!v.why.empty()) o["why"] = v.why;
+    std::printf("%s\n", o.dump().c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -167,8 +186,14 @@ int main(int argc, char** argv) {
   measure->add_option("case", case_path, "case file")->required()->check(CLI::ExistingFile);
   measure->add_option("file", file, "checkpoint or dump")->required()->check(CLI::ExistingFile);
   measure->add_option("--omega-d", omega_d, "another Omega, in d_env: X0 X1 Y0 Y1 Z0 Z1")->expected(6);
+  std::vector<std::string> results;
+  auto* judge = app.add_subcommand("judge", "whether finished runs count (at rest, or at the time limit with at most 5 % "
+                                            "of the grains awake or on a plateau): a JSON line per result; the rule "
+                                            "gp_sweep applies, for scripts");
+  judge->add_option("results", results, "PREFIX.result.json files (or their prefixes)")->required();
   CLI11_PARSE(app, argc, argv);
   try {
+    if (*judge) return cmd_judge(results);
     Case c = grainpack::dem::read_case(case_path);
     if (*run) {
       if (!out.empty()) c.output_prefix = out;

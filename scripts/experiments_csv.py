@@ -50,8 +50,7 @@ for shape in ("sphere", "dendrite45"):
             with open(path) as f:
                 r = json.load(f)
             if not run_rules.counts(path, r):
-                sys.exit(f"{path}: stopped at the time limit with {r['run']['awake_at_stop']} grains awake and g_omega "
-                         f"{run_rules.plateau_drift(path, r['g_omega']):+.4f} over the last fifth: not a packing")
+                sys.exit(f"{path}: {run_rules.why(path)}: not a packing")
             g.append(r["g_omega"])
             se.append(r["g_omega_bootstrap_se"])
             st = r["groups"]["stokes_number"]

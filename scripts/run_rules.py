@@ -1,36 +1,37 @@
-"""Which finished DEM runs count: the rule gp_sweep applies (precompute/sweep.cpp, run_counts),
-shared by the scripts that read result files (experiments_csv.py, plot_table_sweep.py)."""
+"""Which finished DEM runs count, as gp_dem decides it: the rule has one owner, in C++
+(precompute/dem/run_rules.hpp, applied by gp_sweep), and scripts ask `gp_dem judge` for it
+instead of restating it. The gp_dem used is $GP_DEM, else build/precompute/gp_dem under the
+repository root."""
+import json
 import os
+import subprocess
 
-MAX_AWAKE_AT_TIME_LIMIT = 0.05
-PLATEAU_WINDOW = 0.2
-
-
-def plateau_drift(result_path, g_final):
-    """g_omega's change over the last fifth of the run's trace (NaN without one)."""
-    rows = []
-    trace = result_path[: -len(".result.json")] + ".trace.tsv"
-    if os.path.exists(trace):
-        with open(trace) as f:
-            for line in f:
-                if line.strip() and not line.startswith("#"):
-                    v = line.split()
-                    rows.append((float(v[0]), float(v[4])))
-    if len(rows) < 5:
-        return float("nan")
-    t_from = (1 - PLATEAU_WINDOW) * rows[-1][0]
-    return next(g_final - g for t, g in rows if t >= t_from)
+_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+_verdicts = {}
 
 
-def counts(result_path, r):
-    """True when run r (its result JSON, read from result_path) counts: at rest, or at its time
-    limit with at most 5 % of its grains awake or with g_omega on a plateau (drift over the last
-    fifth within its bootstrap standard error)."""
-    if r["status"] in ("equilibrium", "omega_equilibrium"):
-        return True
-    if r["status"] != "time_limit":
-        return False
-    inputs = r.get("resolved_inputs", r.get("inputs", {}))
-    if r["run"].get("awake_at_stop", 0) <= MAX_AWAKE_AT_TIME_LIMIT * float(inputs["n_grains"]):
-        return True
-    return abs(plateau_drift(result_path, r["g_omega"])) <= r["g_omega_bootstrap_se"]
+def gp_dem():
+    return os.environ.get("GP_DEM") or os.path.join(_ROOT, "build", "precompute", "gp_dem")
+
+
+def verdicts(result_paths):
+    """gp_dem judge's verdict of each result file: {path: {"counts", "g", "g_se", "status", "why", ...}}."""
+    todo = [p for p in result_paths if p not in _verdicts]
+    for k in range(0, len(todo), 200):
+        batch = todo[k:k + 200]
+        p = subprocess.run([gp_dem(), "judge"] + batch, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if p.returncode != 0:
+            raise SystemExit(f"{gp_dem()} judge failed: {p.stderr.strip()}")
+        for path, line in zip(batch, p.stdout.splitlines()):
+            _verdicts[path] = json.loads(line)
+    return {p: _verdicts[p] for p in result_paths}
+
+
+def counts(result_path, r=None):
+    """True when the run of result_path counts (r, its parsed JSON, is not needed any more)."""
+    return verdicts([result_path])[result_path]["counts"]
+
+
+def why(result_path):
+    """Why the run of result_path does not count ('' when it does)."""
+    return verdicts([result_path])[result_path].get("why", "")
