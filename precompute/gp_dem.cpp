@@ -35,11 +35,11 @@ void cmd_shape(const Case& c) {
     // How far the contact shape differs from the envelope whose volume enters g (Eq. 10).
     const double theta = c.theta_deg * std::numbers::pi / 180;
     const double r = t.max_sphere_radius, protrusion = (1 - t.sphere_inset) * r;
-    const auto gv = grainpack::dem::dendrite_grown_volume(theta, protrusion / t.d_env, 2000000);
+    const auto g_node = grainpack::dem::dendrite_grown_volume(theta, protrusion / t.d_env, 2000000);
     const auto cv = grainpack::dem::dendrite_contact_volume(theta, c.n_spheres, t.sphere_inset);
     std::printf("arm_reach=%.6g m (envelope %.6g m) sphere_inset=%.6f protrusion=%.6g m grown_volume/envelope=%.4f +- %.4f "
                 "contact_volume/envelope=%.4f +- %.4f\n",
-                t.bounding_radius, t.l_env / 2, t.sphere_inset, protrusion, gv.ratio, gv.se, cv.ratio, cv.se);
+                t.bounding_radius, t.l_env / 2, t.sphere_inset, protrusion, g_node.ratio, g_node.se, cv.ratio, cv.se);
   }
 }
 

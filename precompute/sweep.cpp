@@ -365,9 +365,9 @@ void make_partial_table(const Sweep& s, const std::vector<Job>& jobs, const std:
   const std::size_t ns = n_st(s), na = s.shapes.size();
   std::vector<std::vector<int>> done(na, std::vector<int>(ns, 0));
   for (const auto& j : jobs) {
-    double gv, se, ch;
+    double g_node, se, ch;
     std::string status, why;
-    if (run_state(case_of(s, j).output_prefix, gv, se, ch, status, why) == RunState::counts) done[j.shape][j.st] = 1;
+    if (run_state(case_of(s, j).output_prefix, g_node, se, ch, status, why) == RunState::counts) done[j.shape][j.st] = 1;
   }
   std::vector<std::size_t> shapes, nodes;
   for (std::size_t a = 0; a < na; ++a)
@@ -472,7 +472,7 @@ int run_jobs(const std::vector<Job>& jobs, const Sweep& s, int rank, int size) {
       if (!done_before) std::fprintf(stderr, "[rank %d] job %zu/%zu %s\n", rank, k + 1, jobs.size(), jobs[k].name.c_str());
       const auto r = dem::run_case(c, true);
       std::fprintf(stderr, done_before ? "[rank %d] %s: done before (%s, g = %.4f)\n" : "[rank %d] %s: %s g = %.4f\n", rank,
-                   jobs[k].name.c_str(), r.status.c_str(), r.omega.g);
+                   jobs[k].name.c_str(), r.status.c_str(), r.region.g);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "[rank %d] %s: FAILED: %s\n", rank, jobs[k].name.c_str(), e.what());
       ++failed;

@@ -142,7 +142,7 @@ struct Case {
   double stop_margin_d = 3;
   // measurement
   std::array<double, 6> omega_m = {0.022, 0.062, 0.022, 0.062, 0.010, 0.020};  // x0 x1 y0 y1 z0 z1
-  bool omega_scaled = false;       // true: omega given in units of d_env (key omega_d)
+  bool region_in_d = false;       // true: omega given in units of d_env (key omega_d)
   bool profile = true;
   // output
   std::string output_prefix;       // default: case file path without extension

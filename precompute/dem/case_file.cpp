@@ -139,8 +139,8 @@ void add_stopping_keys(Keys& k, Case& cs) {
 // Measurement and outputs.
 void add_measurement_keys(Keys& k, Case& cs) {
   k.insert({
-      {"omega_m", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.omega_scaled = false; }},
-      {"omega_d", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.omega_scaled = true; }},
+      {"omega_m", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.region_in_d = false; }},
+      {"omega_d", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.region_in_d = true; }},
       {"profile", [&](const Ctx& c) { cs.profile = boolean(c); }},
       {"output_prefix", [&](const Ctx& c) { cs.output_prefix = c.value; }},
       {"checkpoint_wall_s", [&](const Ctx& c) { cs.checkpoint_wall_s = positive(c); }},
@@ -316,7 +316,7 @@ Case parse_case(const std::string& text, const std::string& name) {
   }
   r.line = std::max(r.line, static_cast<int>(std::count(text.begin(), text.end(), '\n')));
   check_shape(r);
-  if (cs.omega_scaled)
+  if (cs.region_in_d)
     for (double& v : cs.omega_m) v *= cs.d_env_m;
   check_and_resolve_liquid(r);
   if (r.given("release_drop_m") && cs.release != Release::free_fall) r.at("release_drop_m").fail("applies only with release = free_fall");

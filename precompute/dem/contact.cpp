@@ -33,14 +33,14 @@ using contact::ContactModel;
 // The touching sphere pairs of candidate k of grain a, into `touching` (their list entries, up
 // to kMaxPairContacts; the count returned may exceed it). At a flight boundary it also marks the
 // pair near (some sphere pair within the flight's reach) or far until the next boundary.
-template <bool kAll>
+template <bool kEvaluateOnly>
 [[gnu::always_inline]] inline int System::touching_sphere_pairs(std::size_t a, std::size_t k, int* touching) {
   const NeighbourList& nl = lists_[a];
   const std::size_t b = static_cast<std::size_t>(nl.b[k]);
   const Vector3d& sh = nl.shift[k];  // b's image nearest a (zero with walls)
   int n_touch = 0;
   // Between flight boundaries a pair found far at the last one cannot touch: nothing to test.
-  if (!kAll && nl.ref[k].far_until > stats_.steps) return 0;
+  if (!kEvaluateOnly && nl.ref[k].far_until > stats_.steps) return 0;
   // Sphere pair e within `grow` of touching (grow 0: touching; coincident centres are no contact).
   auto within = [&](int e, double grow) {
     const auto [i, j] = nl.ij[e];
@@ -55,7 +55,7 @@ template <bool kAll>
   };
   // A flight boundary: also whether any sphere pair is within the reach of the coming flight.
   // (The scan is compiled twice: the test in the loop costs the hot ordinary step ~10 %.)
-  const bool classify = !kAll && flight_.classify;
+  const bool classify = !kEvaluateOnly && flight_.classify;
   bool near = false;
   auto scan = [&](auto at_boundary) {
     for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
@@ -98,7 +98,7 @@ template <bool kAll>
 
 // One touching sphere pair e of candidate k of grain a: its forces added to `out` (on a, and the
 // torques on both), its dashpots to `damp`, its record to a's springs.
-template <bool kAll>
+template <bool kEvaluateOnly>
 [[gnu::always_inline]] inline void System::sphere_pair_contact(std::size_t a, std::size_t k, int e, double share, PairForce& out,
                                                               PairDamp* damp, double& max_overlap, std::int64_t& n_contacts) {
   const NeighbourList& nl = lists_[a];
@@ -140,7 +140,7 @@ template <bool kAll>
     const Vector3d vrel = vb - va;
     vt = vrel - vrel.dot(n) * n;  // on a: dragged along by b
   }
-  const ContactForce c = grain_contact_.evaluate(delta, vn, inv_m, share, stored ? &stored->zeta : nullptr, xi, vt, !kAll);
+  const ContactForce c = grain_contact_.evaluate(delta, vn, inv_m, share, stored ? &stored->zeta : nullptr, xi, vt, !kEvaluateOnly);
   const double f = c.f_n;
   const Vector3d arm_b = cp - xb;
   out.f -= f * n;
@@ -161,30 +161,30 @@ template <bool kAll>
     out.t_a += tr;
     out.t_b -= tr;
   }
-  if (memory_ && !kAll && (a_lo || B.asleep || flight_.flying[b])) history_.written(a).push_back({key, a_lo ? xi : Vector3d(-xi), c.damping_ratio});
+  if (memory_ && !kEvaluateOnly && (a_lo || B.asleep || flight_.flying[b])) history_.written(a).push_back({key, a_lo ? xi : Vector3d(-xi), c.damping_ratio});
   max_overlap = std::max(max_overlap, delta / std::min(ri, rj));
   ++n_contacts;
   // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
-  if (!kAll && B.asleep && (grain_contact_.frictional() ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
+  if (!kEvaluateOnly && B.asleep && (grain_contact_.frictional() ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
     std::atomic_ref<std::uint8_t>(wake_flag_[b]).store(1, std::memory_order_relaxed);
 }
 
-template <bool kAll>
-[[gnu::always_inline]] inline void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts,
+template <bool kEvaluateOnly>
+[[gnu::always_inline]] inline void System::pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_overlap, std::int64_t& n_contacts,
                                                      PairDamp* damp) {
   out.touch = false;
   // The sphere pairs of this grain pair that touch now; they share one critical damping
   // (contact/normal.hpp).
   int touching[kMaxPairContacts];
-  const int n_touch = touching_sphere_pairs<kAll>(a, k, touching);
+  const int n_touch = touching_sphere_pairs<kEvaluateOnly>(a, k, touching);
   if (n_touch == 0) return;
   const NeighbourList& nl = lists_[a];
   const std::size_t b = static_cast<std::size_t>(nl.b[k]);
   // A pair skipped through the flight that just ended touches already: the reach bound failed.
-  if (!kAll && nl.ref[k].far_until == stats_.steps && stats_.steps > 0)
+  if (!kEvaluateOnly && nl.ref[k].far_until == stats_.steps && stats_.steps > 0)
     std::atomic_ref<std::int64_t>(stats_.far_pairs_found_touching).fetch_add(1, std::memory_order_relaxed);
   // A flier touched before its flight ends: it lands at the next step (the reach bound failed).
-  if (!kAll && flight_.flying[b]) std::atomic_ref<std::uint8_t>(flight_.cut_short[b]).store(1, std::memory_order_relaxed);
+  if (!kEvaluateOnly && flight_.flying[b]) std::atomic_ref<std::uint8_t>(flight_.cut_short[b]).store(1, std::memory_order_relaxed);
   out.touch = true;
   out.f.setZero();
   out.t_a.setZero();
@@ -195,7 +195,7 @@ template <bool kAll>
   }
   const double share = 1.0 / std::sqrt(static_cast<double>(n_touch));
   if (n_touch <= kMaxPairContacts) {
-    for (int q = 0; q < n_touch; ++q) sphere_pair_contact<kAll>(a, k, touching[q], share, out, damp, max_ovl, n_contacts);
+    for (int q = 0; q < n_touch; ++q) sphere_pair_contact<kEvaluateOnly>(a, k, touching[q], share, out, damp, max_overlap, n_contacts);
     return;
   }
   // More touching pairs than the buffer holds: test them again.
@@ -203,43 +203,43 @@ template <bool kAll>
   for (int e = nl.start[k]; e < nl.start[k + 1]; ++e) {
     const auto [i, j] = nl.ij[e];
     const double rr = tmpl_.spheres[i].radius + tmpl_.spheres[j].radius, d2 = (sphere_centre(b, j) + sh - sphere_centre(a, i)).squaredNorm();
-    if (d2 < rr * rr && d2 != 0) sphere_pair_contact<kAll>(a, k, e, share, out, damp, max_ovl, n_contacts);
+    if (d2 < rr * rr && d2 != 0) sphere_pair_contact<kEvaluateOnly>(a, k, e, share, out, damp, max_overlap, n_contacts);
   }
 }
 
-template <bool kAll>
-void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, std::int64_t& n_contacts, Matrix6d* damp) {
+template <bool kEvaluateOnly>
+void System::forces_on(std::size_t a, Vector3d& F, Vector3d& T, double& max_overlap, std::int64_t& n_contacts, Matrix6d* damp) {
   F = Vector3d(0, 0, -fluid_.liquid.buoyant_weight);
   T = Vector3d::Zero();
   if (damp) damp->setZero();
   PairForce pf;
   PairDamp pd;
   for (std::size_t k = 0; k < lists_[a].b.size(); ++k) {
-    pair_force<kAll>(a, k, pf, max_ovl, n_contacts, damp ? &pd : nullptr);
+    pair_force<kEvaluateOnly>(a, k, pf, max_overlap, n_contacts, damp ? &pd : nullptr);
     if (!pf.touch) continue;
     F += pf.f;
     T += pf.t_a;
     if (damp) add_lower(*damp, pd.a);
   }
-  wall_forces<kAll>(a, F, T, max_ovl, damp);
+  wall_forces<kEvaluateOnly>(a, F, T, max_overlap, damp);
 }
 
 // Each touching pair is evaluated once, by the grain that stores its contact memory (the lower
 // index, or the awake one beside a sleeper); its partner takes the reaction. Each grain then sums
 // its pairs in its own list's order, whatever the threads: the sums do not depend on them.
-template <bool kAll>
-void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_out, double& max_ovl, std::int64_t& n_contacts) {
+template <bool kEvaluateOnly>
+void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_out, double& max_overlap, std::int64_t& n_contacts) {
   pair_out_.resize(bodies_.size());
-  const bool implicit = implicit_ && !kAll;  // damp_ is sized by step()
+  const bool implicit = implicit_ && !kEvaluateOnly;  // damp_ is sized by step()
   if (implicit) pair_damp_.resize(bodies_.size());
   // A flier takes no part in the steps of its flight: its partners evaluate its pairs, as a
   // sleeper's (idle_, set by step() for its own force pass; nothing is idle in an evaluation).
-  if (kAll) idle_.assign(bodies_.size(), 0);
+  if (kEvaluateOnly) idle_.assign(bodies_.size(), 0);
   auto moves = [&](std::size_t a) { return !idle_[a]; };
   auto evaluates = [&](std::size_t a, std::size_t b) { return a < b || idle_[b]; };
   lists_.update_reverse_index(par_);
   touch_.resize(bodies_.size());
-#pragma omp parallel reduction(max : max_ovl) reduction(+ : n_contacts) if (par_)
+#pragma omp parallel reduction(max : max_overlap) reduction(+ : n_contacts) if (par_)
   {
     const auto [lo, hi] = threads_.owned_range();
     const double t0 = omp_get_wtime();
@@ -253,7 +253,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
       for (std::size_t k = 0; k < nl.b.size(); ++k) {
         bool touch = false;
         if (evaluates(a, static_cast<std::size_t>(nl.b[k]))) {
-          pair_force<kAll>(a, k, pair_out_[a][k], max_ovl, n_contacts, implicit ? &pair_damp_[a][k] : nullptr);
+          pair_force<kEvaluateOnly>(a, k, pair_out_[a][k], max_overlap, n_contacts, implicit ? &pair_damp_[a][k] : nullptr);
           touch = pair_out_[a][k].touch;
         }
         touch_[a][k] = touch;
@@ -261,7 +261,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
     }
     threads_.add_busy(t0);
   }
-#pragma omp parallel reduction(max : max_ovl) if (par_)
+#pragma omp parallel reduction(max : max_overlap) if (par_)
   {
     const auto [lo, hi] = threads_.owned_range();
     const double t0 = omp_get_wtime();
@@ -295,7 +295,7 @@ void System::step_forces(std::vector<Vector3d>& F_out, std::vector<Vector3d>& T_
         T += pf.t_b;
         if (C) add_lower(*C, pair_damp_[b][static_cast<std::size_t>(kb)].b);
       }
-      wall_forces<kAll>(a, F, T, max_ovl, C);
+      wall_forces<kEvaluateOnly>(a, F, T, max_overlap, C);
     }
     threads_.add_busy(t0);
   }
@@ -342,8 +342,8 @@ void System::wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits
 
 // One contact sphere of grain a on a wall: its force and torque added to F, T, its dashpots to
 // damp, its record to a's springs.
-template <bool kAll>
-void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector3d& F, Vector3d& T, double& max_ovl, Matrix6d* damp) {
+template <bool kEvaluateOnly>
+void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector3d& F, Vector3d& T, double& max_overlap, Matrix6d* damp) {
   const Body& A = bodies_[a];
   const Vector3d wa = poses_.omega[a];
   const int k = h.k, w = h.w;
@@ -367,7 +367,7 @@ void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector
     if (stored) xi = contact::in_tangent_plane(stored->xi, nw);
     vt = -(vc - vn * nw);  // the wall relative to the grain
   }
-  const ContactForce c = wall_contact_.evaluate(delta, vn, inv_m, share, stored ? &stored->zeta : nullptr, xi, vt, !kAll);
+  const ContactForce c = wall_contact_.evaluate(delta, vn, inv_m, share, stored ? &stored->zeta : nullptr, xi, vt, !kEvaluateOnly);
   const double f = c.f_n;
   F += f * nw;
   T += arm.cross(f * nw);
@@ -377,21 +377,21 @@ void System::wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Vector
   }
   if (damp) add_contact_damping(*damp, arm, nw, c.dashpot, ContactModel::acting_tangential_dashpot(c));
   if (wall_contact_.rolling.on()) T += wall_contact_.rolling.torque(wa, r, std::max(0.0, f));
-  if (memory_ && !kAll) history_.written(a).push_back({key, xi, c.damping_ratio});
-  max_ovl = std::max(max_ovl, delta / r);
+  if (memory_ && !kEvaluateOnly) history_.written(a).push_back({key, xi, c.damping_ratio});
+  max_overlap = std::max(max_overlap, delta / r);
 }
 
 // Semirigid walls x = 0, Lx, y = 0, Ly and the floor z = 0, on the contact spheres; a stiff
 // penalty on the centre keeps it inside (the paper's walls let grains protrude, not escape).
-template <bool kAll>
-void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_ovl, Matrix6d* damp) {
+template <bool kEvaluateOnly>
+void System::wall_forces(std::size_t a, Vector3d& F, Vector3d& T, double& max_overlap, Matrix6d* damp) {
   const Body& A = bodies_[a];
   const bool side_wall = boundary_.near_side_wall(A.x, tmpl_.bounding_radius);
   if (!(A.x.z() < tmpl_.bounding_radius || side_wall)) return;
   thread_local std::vector<WallHit> hits;
   int n_wall[5] = {0, 0, 0, 0, 0};
   wall_hits(a, side_wall, hits, n_wall);
-  for (const WallHit& h : hits) wall_contact<kAll>(a, h, n_wall[h.w], F, T, max_ovl, damp);
+  for (const WallHit& h : hits) wall_contact<kEvaluateOnly>(a, h, n_wall[h.w], F, T, max_overlap, damp);
   const double kc = 10.0 * kn_, gc = 2.0 * std::sqrt(kc * m_trans_);
   double cg[5];
   boundary_.wall_gaps(A.x, cg);

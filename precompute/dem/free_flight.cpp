@@ -15,11 +15,11 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-// phi(z) = (1 - e^-z) / z and psi(z) = (z - 1 + e^-z) / z^2: the velocity and position weights of
-// the exact solution of dv/dt = c - (z / span) v over span (psi's series where z - 1 + e^-z
+// velocity_weight(z) = (1 - e^-z) / z and position_weight(z) = (z - 1 + e^-z) / z^2: the velocity and position weights of
+// the exact solution of dv/dt = c - (z / span) v over span (the position weight's series where z - 1 + e^-z
 // cancels).
-const auto phi = relaxation_weight;
-double psi(double z) { return z > 1e-4 ? (z + std::expm1(-z)) / (z * z) : 0.5 - z / 6 + z * z / 24; }
+const auto velocity_weight = relaxation_weight;
+double position_weight(double z) { return z > 1e-4 ? (z + std::expm1(-z)) / (z * z) : 0.5 - z / 6 + z * z / 24; }
 
 }  // namespace
 
@@ -44,8 +44,8 @@ void System::begin_flights() {
 
 bool System::near_walls(std::size_t g, double reach) const {
   const Body& A = bodies_[g];
-  const double Rb = tmpl_.bounding_radius + reach;
-  if (A.x.z() >= Rb && !boundary_.near_side_wall(A.x, Rb)) return false;
+  const double r_bound = tmpl_.bounding_radius + reach;
+  if (A.x.z() >= r_bound && !boundary_.near_side_wall(A.x, r_bound)) return false;
   // A cluster's radius bounds its spheres' surfaces (wall_forces' test).
   const Matrix3d& R = poses_.rot[g];
   for (const auto& cl : tmpl_.clusters) {
@@ -69,10 +69,10 @@ void System::fly(std::size_t g, const Vector3d& F, double span) {
   const Vector3d& u = t.u;
   const double z = beta * span / m, zr = beta_r * span / I;
   const Vector3d c = (F + beta * u) / m;
-  b.x += b.v * (span * phi(z)) + c * (span * span * psi(z));
-  b.v = b.v * std::exp(-z) + c * (span * phi(z));
+  b.x += b.v * (span * velocity_weight(z)) + c * (span * span * position_weight(z));
+  b.v = b.v * std::exp(-z) + c * (span * velocity_weight(z));
   const Vector3d w = poses_.omega_of(b);
-  if (!point_grain_) turn(b.q, w, w.norm() * span * phi(zr));
+  if (!point_grain_) turn(b.q, w, w.norm() * span * velocity_weight(zr));
   b.L *= std::exp(-zr);
   // Its partners test their pairs against where it now is.
   if (point_grain_) poses_.update_world(g, bodies_[g]);

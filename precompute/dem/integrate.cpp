@@ -80,30 +80,30 @@ void System::update_poses() {
 // Every awake grain's contact force and torque (and dashpot matrix), the contact history merged,
 // and the overlap guard.
 void System::contact_forces() {
-  double max_ovl = stats_.max_overlap_frac;
+  double max_overlap = stats_.max_overlap_frac;
   std::int64_t contacts = 0;
   if (implicit_) damp_.resize(bodies_.size());
   if (point_grain_) {
     // One sphere a grain: a pair is one distance, cheaper evaluated from both sides than shared.
-#pragma omp parallel reduction(max : max_ovl) reduction(+ : contacts) if (par_)
+#pragma omp parallel reduction(max : max_overlap) reduction(+ : contacts) if (par_)
     {
       const auto [lo, hi] = threads_.owned_range();
       const double t0 = omp_get_wtime();
       for (std::ptrdiff_t i = lo; i < hi; ++i) {
         const std::ptrdiff_t g = threads_.grain(i);
         if (!bodies_[g].asleep)
-          forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_ovl, contacts, implicit_ ? &damp_[g] : nullptr);
+          forces_on<false>(static_cast<std::size_t>(g), force_[g], torque_[g], max_overlap, contacts, implicit_ ? &damp_[g] : nullptr);
       }
       threads_.add_busy(t0);
     }
   } else {
-    step_forces<false>(force_, torque_, max_ovl, contacts);
+    step_forces<false>(force_, torque_, max_overlap, contacts);
   }
-  stats_.max_overlap_frac = max_ovl;
+  stats_.max_overlap_frac = max_overlap;
   stats_.contact_evals += contacts;
   if (memory_) history_.merge(bodies_, threads_, par_);
-  if (max_ovl > case_.max_overlap_fraction)
-    throw std::runtime_error("overlap reached " + std::to_string(max_ovl) + " of a sphere radius (limit " +
+  if (max_overlap > case_.max_overlap_fraction)
+    throw std::runtime_error("overlap reached " + std::to_string(max_overlap) + " of a sphere radius (limit " +
                              std::to_string(case_.max_overlap_fraction) +
                              "): contacts too soft or time step too large; raise kn_n_m or lower dt_fraction");
 }
@@ -201,7 +201,7 @@ void System::finish_step() {
 
 // One step of grain g in the liquid: the drag F_d = beta (u - v) relative to the local liquid
 // velocity, with beta frozen at the step's start, integrated exactly with the other forces
-// (exponential Euler): v' = v + (F + beta (u - v)) dt/m phi(beta dt/m), phi(a) = (1 - e^-a)/a.
+// (exponential Euler): v' = v + (F + beta (u - v)) dt/m relax(beta dt/m), relax(a) = (1 - e^-a)/a.
 // Stable and exact in the overdamped limit however short the relaxation time m/beta is, and the
 // symplectic Euler of the dry model when beta -> 0. m includes the added mass.
 void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
@@ -209,20 +209,20 @@ void System::liquid_step(std::size_t g, const Vector3d& F, const Vector3d& T) {
   const FluidTerms t = fluid_.terms(b);
   const double m = t.mass, beta = t.beta;
   const Vector3d slip = t.u - b.v;
-  const auto phi = relaxation_weight;
+  const auto relax = relaxation_weight;
   // Stokes torque -pi mu d^3 omega on the equivalent sphere, exact for the mean moment of inertia.
   const double I = inertia_.mean(), beta_r = t.beta_r;
   if (damped(g)) {
     Vector3d dv, dL;
-    implicit_damped_change(g, F + beta * slip, T - beta_r * poses_.omega[g], m, phi(beta * dt_ / m), phi(beta_r * dt_ / I), dv, dL);
+    implicit_damped_change(g, F + beta * slip, T - beta_r * poses_.omega[g], m, relax(beta * dt_ / m), relax(beta_r * dt_ / I), dv, dL);
     b.v += dv;
     b.x += b.v * dt_;
     b.L += dL;
     return;
   }
-  b.v += (F + beta * slip) * (dt_ / m * phi(beta * dt_ / m));
+  b.v += (F + beta * slip) * (dt_ / m * relax(beta * dt_ / m));
   b.x += b.v * dt_;
-  b.L += (T - beta_r * poses_.omega[g]) * (dt_ * phi(beta_r * dt_ / I));
+  b.L += (T - beta_r * poses_.omega[g]) * (dt_ * relax(beta_r * dt_ / I));
 }
 
 namespace {
@@ -251,17 +251,17 @@ void solve_spd6(Matrix6d& A, double b[6]) {
 }
 }  // namespace
 
-// With phi = 1 and C = 0 this is the explicit step: dv = F dt / m, dL = T dt. The partners'
+// With relax = 1 and C = 0 this is the explicit step: dv = F dt / m, dL = T dt. The partners'
 // dashpots stay at their step-start velocities (each grain solves alone): for two grains in
 // contact their relative velocity then decays by (1 - a) / (1 + a) a step, a = dt g_n / m_eff,
 // stable at any damping, where the explicit dashpot's 1 - 2a is not beyond a = 1.
-void System::implicit_damped_change(std::size_t g, const Vector3d& F, const Vector3d& T, double m, double phi_t,
-                                    double phi_r, Vector3d& dv, Vector3d& dL) const {
+void System::implicit_damped_change(std::size_t g, const Vector3d& F, const Vector3d& T, double m, double relax_t,
+                                    double relax_r, Vector3d& dv, Vector3d& dL) const {
   const Eigen::Matrix3d I_world = isotropic_ ? Eigen::Matrix3d(Eigen::Matrix3d::Identity() * inertia_.x())
                                              : Eigen::Matrix3d(poses_.inv_inertia[g].inverse());
   Matrix6d A = dt_ * damp_[g];  // lower triangle
-  A.topLeftCorner<3, 3>().diagonal().array() += m / phi_t;
-  A.bottomRightCorner<3, 3>() += I_world / phi_r;
+  A.topLeftCorner<3, 3>().diagonal().array() += m / relax_t;
+  A.bottomRightCorner<3, 3>() += I_world / relax_r;
   double x[6] = {F.x() * dt_, F.y() * dt_, F.z() * dt_, T.x() * dt_, T.y() * dt_, T.z() * dt_};
   solve_spd6(A, x);
   dv = Vector3d(x[0], x[1], x[2]);

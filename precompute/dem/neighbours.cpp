@@ -64,7 +64,7 @@ void NeighbourLists::build_cells(const ListScene& s) {
 // grains whose centres were then within 2 bounding radii + skin (their sphere pairs unbuilt).
 void NeighbourLists::find_candidates(const ListScene& s, std::size_t a, NeighbourList& out) const {
   const Boundary& boundary = s.boundary;
-  const double Rb = s.tmpl.bounding_radius, reach = 2 * Rb + skin_;
+  const double r_bound = s.tmpl.bounding_radius, reach = 2 * r_bound + skin_;
   const Vector3d& xa = x_ref_[a];
   out.b.clear();
   const int ix = boundary.cell_of(xa.x(), boundary.cell_x(), cx_), iy = boundary.cell_of(xa.y(), boundary.cell_y(), cy_), iz = std::clamp(int(xa.z() / boundary.cell()), 0, cz_ - 1);
@@ -105,7 +105,7 @@ void NeighbourLists::build_pair(const ListScene& s, std::size_t a, int b, const 
     ij.emplace_back(0, 0);
     return;
   }
-  const double Rb = tmpl.bounding_radius, skin = skin_;
+  const double r_bound = tmpl.bounding_radius, skin = skin_;
   const Matrix3d Rat = A.q.toRotationMatrix().transpose();
   const std::size_t first = ij.size();
   const auto& pb = s.poses.spheres[b];
@@ -113,7 +113,7 @@ void NeighbourLists::build_pair(const ListScene& s, std::size_t a, int b, const 
   const auto& ca_world = s.poses.clusters[a];
   for (std::size_t kc = 0; kc < cb.size(); ++kc) {
     const auto& cl = tmpl.clusters[kc];
-    const double reach = Rb + cl.radius + skin;
+    const double reach = r_bound + cl.radius + skin;
     const Vector3d cbk = cb[kc] + sh;
     if ((cbk - A.x).squaredNorm() > reach * reach) continue;
     bool near_a = false;  // is this cluster of B near any cluster of A?
@@ -125,7 +125,7 @@ void NeighbourLists::build_pair(const ListScene& s, std::size_t a, int b, const 
     for (int j = cl.begin; j < cl.end; ++j) {
       const double rj = tmpl.spheres[j].radius;
       const Vector3d rel = pb[j] + sh - A.x;
-      if (rel.squaredNorm() > (Rb + rj + skin) * (Rb + rj + skin)) continue;
+      if (rel.squaredNorm() > (r_bound + rj + skin) * (r_bound + rj + skin)) continue;
       const Vector3d pl = Rat * rel;
       // Reach r_i + r_j + skin <= 4 r_max (skin <= 2 r_max) exceeds the 2x2x2 query's
       // 2 r_max: use 3x3x3.

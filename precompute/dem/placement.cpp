@@ -41,14 +41,14 @@ void System::initialise() {
   bodies_.assign(n, Body{});
   reset_derived();
   std::mt19937_64 rng(case_.seed);
-  const double Rb = tmpl_.bounding_radius;
+  const double r_bound = tmpl_.bounding_radius;
   const auto& L = case_.domain_m;
   const double top = case_.fill_height_m > 0 ? std::min(case_.fill_height_m, L[2]) : L[2];
-  if (L[0] < 2 * Rb || L[1] < 2 * Rb || L[2] < 2 * Rb)
-    throw std::runtime_error("domain_m smaller than one grain (bounding diameter " + std::to_string(2 * Rb) + " m)");
-  if (top < 2 * Rb)
+  if (L[0] < 2 * r_bound || L[1] < 2 * r_bound || L[2] < 2 * r_bound)
+    throw std::runtime_error("domain_m smaller than one grain (bounding diameter " + std::to_string(2 * r_bound) + " m)");
+  if (top < 2 * r_bound)
     throw std::runtime_error("fill_height_m = " + std::to_string(top) + " m is below one grain's bounding diameter (" +
-                             std::to_string(2 * Rb) + " m): no grain fits the fill region");
+                             std::to_string(2 * r_bound) + " m): no grain fits the fill region");
   // Decide from volumes first (5000 grains that could not fit took 66 s to say so): random
   // sequential addition jams near 0.38 even for spheres (Talbot, Schaaf and Tarjus, Mol. Phys.
   // 72, 1397 (1991): 0.3841 in 3D); clumps of other shapes jam lower.
@@ -64,14 +64,14 @@ void System::initialise() {
     return std::array<int, 3>{boundary_.cell_of(p.x(), boundary_.cell_x(), gx), boundary_.cell_of(p.y(), boundary_.cell_y(), gy), std::clamp(int(p.z() / boundary_.cell()), 0, gz - 1)};
   };
   // Periodic: centres anywhere across the width (no wall to keep clear of).
-  const double margin_x = boundary_.placement_margin(Rb);
+  const double margin_x = boundary_.placement_margin(r_bound);
   std::vector<Vector3d> cand;
   for (std::size_t g = 0; g < n; ++g) {
     bool placed = false;
     for (int attempt = 0; attempt < 200000 && !placed; ++attempt) {
       Body b;
       b.q = shoemaker(rng);
-      b.x = Vector3d(uniform(rng, margin_x, L[0] - margin_x), uniform(rng, margin_x, L[1] - margin_x), uniform(rng, Rb, top - Rb));
+      b.x = Vector3d(uniform(rng, margin_x, L[0] - margin_x), uniform(rng, margin_x, L[1] - margin_x), uniform(rng, r_bound, top - r_bound));
       bodies_[g] = b;
       sphere_positions(g, cand);
       const auto c = gidx(b.x);
@@ -84,7 +84,7 @@ void System::initialise() {
           for (int xx = x0; xx <= x1 && !clash; ++xx)
             for (int o : grid[(static_cast<std::size_t>(z) * gy + (yy + gy) % gy) * gx + (xx + gx) % gx]) {
               const Vector3d xo = bodies_[o].x + boundary_.image_shift(b.x, bodies_[o].x);
-              if ((xo - b.x).squaredNorm() >= 4 * Rb * Rb) continue;
+              if ((xo - b.x).squaredNorm() >= 4 * r_bound * r_bound) continue;
               const Matrix3d Rt = bodies_[o].q.toRotationMatrix().transpose();
               for (std::size_t k = 0; k < cand.size() && !clash; ++k) {
                 const Vector3d pl = Rt * (cand[k] - xo);

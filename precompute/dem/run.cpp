@@ -102,9 +102,9 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
   o["case_hash"] = case_hash_text(c);
   o["code_version"] = GRAINPACK_GIT_DESCRIBE;
   o["status"] = r.status;
-  o["g_omega"] = r.omega.g;
-  o["g_omega_bootstrap_se"] = r.omega.g_se;
-  o["n_cells_omega"] = r.omega.n_cells;
+  o["g_omega"] = r.region.g;
+  o["g_omega_bootstrap_se"] = r.region.g_se;
+  o["n_cells_omega"] = r.region.n_cells;
   o["omega_m"] = c.omega_m;
   o["chi"] = r.chi;
   o["psi"] = r.psi;
@@ -278,9 +278,9 @@ RunResult finished_result(const Case& c, const std::string& result_path, bool qu
                              (have.empty() ? std::string("an older gp_dem without a case hash") : "another case (hash " + have + ")") +
                              ", not of this case (hash " + want + "): delete it to rerun");
   std::string st;
-  if (!result_g(j, r.omega.g, r.omega.g_se, r.chi, st)) throw std::runtime_error(result_path + ": unreadable result file (delete it to rerun)");
+  if (!result_g(j, r.region.g, r.region.g_se, r.chi, st)) throw std::runtime_error(result_path + ": unreadable result file (delete it to rerun)");
   r.status = st;
-  if (!quiet) std::fprintf(stderr, "%s: already done (g = %.4f)\n", result_path.c_str(), r.omega.g);
+  if (!quiet) std::fprintf(stderr, "%s: already done (g = %.4f)\n", result_path.c_str(), r.region.g);
   return r;
 }
 
@@ -288,12 +288,12 @@ RunResult finished_result(const Case& c, const std::string& result_path, bool qu
 // any that is not balanced. Returns how many were not.
 int wake_unbalanced(System& sys, const Case& c, double z_stop, bool quiet) {
   const int n = c.n_grains;
-  const bool omega_scope = c.stop_scope == StopScope::omega;
+  const bool region_scope = c.stop_scope == StopScope::omega;
   const auto F = sys.unbalanced_forces();
   int woken = 0, woken_all = 0;
   std::vector<std::uint8_t> wake(n, 0);
   for (int g = 0; g < n; ++g)
-    if ((!omega_scope || sys.bodies()[g].x.z() < z_stop) && F[g].norm() > 2.0 * c.sleep_force_fraction * sys.buoyant_weight()) {
+    if ((!region_scope || sys.bodies()[g].x.z() < z_stop) && F[g].norm() > 2.0 * c.sleep_force_fraction * sys.buoyant_weight()) {
       wake[g] = 1;
       ++woken;
       // With friction a grain's load depends on how its neighbours came to rest: they settle
@@ -326,9 +326,9 @@ std::string settle(System& sys, const Case& c, Trace& trace, Clock::time_point t
   const std::string ckpt = c.output_prefix + ".ckpt";
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
   const double t_start = sys.stats().time;  // simulated time at this process's start (resumed runs)
-  const bool omega_scope = c.stop_scope == StopScope::omega;
+  const bool region_scope = c.stop_scope == StopScope::omega;
   const double z_stop = stop_height(c);
-  auto scope_at_rest = [&] { return omega_scope ? region_settled(sys, z_stop) : sys.at_rest(); };
+  auto scope_at_rest = [&] { return region_scope ? region_settled(sys, z_stop) : sys.at_rest(); };
   // Without sleeping a failed check wakes no one, and the kinetic energy that passed it stays low:
   // the next check waits sleep_steps steps (checking every step costs a full list build each).
   std::int64_t next_check_step = 0;
@@ -337,7 +337,7 @@ std::string settle(System& sys, const Case& c, Trace& trace, Clock::time_point t
     // free flights' boundaries the fliers are ahead).
     const bool sync = sys.synchronous();
     if (sync && sys.stats().steps >= next_check_step && scope_at_rest()) {
-      if (wake_unbalanced(sys, c, z_stop, quiet) == 0) return omega_scope ? "omega_equilibrium" : "equilibrium";
+      if (wake_unbalanced(sys, c, z_stop, quiet) == 0) return region_scope ? "omega_equilibrium" : "equilibrium";
       if (!c.sleep) next_check_step = sys.stats().steps + c.sleep_steps;
     }
     if (sync && sys.stats().time >= c.max_time_s) return "time_limit";
@@ -370,7 +370,7 @@ void measure_run(System& sys, const Case& c, RunResult& r) {
   double zmax = 0;
   for (const auto& x : centres) zmax = std::max(zmax, x.z());
   const bool periodic = c.lateral == Lateral::periodic;
-  r.omega = packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed), periodic);
+  r.region = packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed), periodic);
   // The profile keeps 3 d from side walls; periodic, it spans the whole width.
   if (c.profile)
     r.profile = packing_profile(centres, t.volume, c.domain_m, periodic ? 0.0 : 3 * c.d_env_m, c.d_env_m, zmax + c.d_env_m, periodic);
@@ -412,7 +412,7 @@ RunResult run_case(const Case& c, bool quiet) {
   // The final state, for measuring other regions later (gp_dem measure CASE PREFIX.final.ckpt).
   sys.set_wall_time(r.wall_time);
   sys.save(c.output_prefix + ".final.ckpt");
-  if (r.omega.n_cells == 0) {
+  if (r.region.n_cells == 0) {
     std::filesystem::remove(ckpt);
     throw std::runtime_error(c.output_prefix + ": Omega (z " + std::to_string(c.omega_m[4]) + " to " + std::to_string(c.omega_m[5]) +
                              " m) holds no grain centre at the end of the run (highest centre z = " + std::to_string(r.bed_height) +
@@ -423,7 +423,7 @@ RunResult run_case(const Case& c, bool quiet) {
   std::filesystem::remove(ckpt);
   if (!quiet)
     std::fprintf(stderr, "%s: %s, g_omega = %.4f +- %.4f (%d cells), %lld steps, %.1f s wall\n", result_path.c_str(), r.status.c_str(),
-                 r.omega.g, r.omega.g_se, r.omega.n_cells, r.steps, r.wall_time);
+                 r.region.g, r.region.g_se, r.region.n_cells, r.steps, r.wall_time);
   return r;
 }
 

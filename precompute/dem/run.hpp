@@ -15,7 +15,7 @@ namespace grainpack::dem {
 
 struct RunResult {
   std::string status;  // "equilibrium" | "omega_equilibrium" (stop_scope = omega) | "time_limit"
-  RegionPacking omega;
+  RegionPacking region;  // g in the measured region Omega
   std::vector<ProfilePoint> profile;
   double chi = 0, psi = 0, d_env = 0, v_env = 0;
   int n_spheres = 0;

@@ -123,11 +123,11 @@ std::vector<Vector3d> System::unbalanced_forces(std::vector<Vector3d>* torques, 
   for (std::size_t g = 0; g < bodies_.size(); ++g) poses_.update_world(g, bodies_[g]);
   refresh_lists(true, 0.0);
   std::vector<Vector3d> out(bodies_.size()), T(bodies_.size());
-  double ovl = 0;
+  double overlap = 0;
   std::int64_t nc = 0;
-  if (each_pair_once) step_forces<true>(out, T, ovl, nc);
+  if (each_pair_once) step_forces<true>(out, T, overlap, nc);
   else
-    for (std::size_t g = 0; g < bodies_.size(); ++g) forces_on<true>(g, out[g], T[g], ovl, nc);
+    for (std::size_t g = 0; g < bodies_.size(); ++g) forces_on<true>(g, out[g], T[g], overlap, nc);
   if (torques) *torques = std::move(T);
   return out;
 }

@@ -84,27 +84,27 @@ class System {
   void update_poses(), contact_forces(), advance_grains(), finish_step();
   bool advance_grain(std::size_t g, double decay);
   void liquid_step(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T);
-  void implicit_damped_change(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T, double m, double phi_t,
-                              double phi_r, Eigen::Vector3d& dv, Eigen::Vector3d& dL) const;
+  void implicit_damped_change(std::size_t g, const Eigen::Vector3d& F, const Eigen::Vector3d& T, double m, double relax_t,
+                              double relax_r, Eigen::Vector3d& dv, Eigen::Vector3d& dL) const;
   bool damped(std::size_t g) const { return implicit_ && damp_[g].trace() > 0; }  // its dashpots act implicitly this step
-  // The force pass (contact.cpp). kAll: every grain, evaluate only (equilibrium checks);
+  // The force pass (contact.cpp). kEvaluateOnly: every grain, evaluate only (equilibrium checks);
   // otherwise the awake ones, advancing the contact history (a step).
-  template <bool kAll>
-  void step_forces(std::vector<Eigen::Vector3d>& F, std::vector<Eigen::Vector3d>& T, double& max_ovl, std::int64_t& n_contacts);
-  template <bool kAll>
-  void forces_on(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl, std::int64_t& n_contacts, Matrix6d* damp = nullptr);
-  template <bool kAll>
-  void pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_ovl, std::int64_t& n_contacts, PairDamp* damp = nullptr);
-  template <bool kAll>
+  template <bool kEvaluateOnly>
+  void step_forces(std::vector<Eigen::Vector3d>& F, std::vector<Eigen::Vector3d>& T, double& max_overlap, std::int64_t& n_contacts);
+  template <bool kEvaluateOnly>
+  void forces_on(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_overlap, std::int64_t& n_contacts, Matrix6d* damp = nullptr);
+  template <bool kEvaluateOnly>
+  void pair_force(std::size_t a, std::size_t k, PairForce& out, double& max_overlap, std::int64_t& n_contacts, PairDamp* damp = nullptr);
+  template <bool kEvaluateOnly>
   int touching_sphere_pairs(std::size_t a, std::size_t k, int* touching);
-  template <bool kAll>
+  template <bool kEvaluateOnly>
   void sphere_pair_contact(std::size_t a, std::size_t k, int e, double share, PairForce& out, PairDamp* damp, double& max_overlap,
                            std::int64_t& n_contacts);
-  template <bool kAll>
-  void wall_forces(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl, Matrix6d* damp = nullptr);
+  template <bool kEvaluateOnly>
+  void wall_forces(std::size_t a, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_overlap, Matrix6d* damp = nullptr);
   void wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits, int n_wall[5]) const;
-  template <bool kAll>
-  void wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_ovl, Matrix6d* damp);
+  template <bool kEvaluateOnly>
+  void wall_contact(std::size_t a, const WallHit& h, int n_on_wall, Eigen::Vector3d& F, Eigen::Vector3d& T, double& max_overlap, Matrix6d* damp);
   bool spheres_stored() const;
   Eigen::Vector3d sphere_centre(std::size_t g, int i) const;
   void begin_flights();  // multirate (free_flight.cpp): the boundary's reach, a grain near a wall, its flight

@@ -467,8 +467,8 @@ TEST(StopScopeTest, OmegaScopeMeasuresLikeTheFullRun) {
   EXPECT_EQ(ra.status, "equilibrium");
   EXPECT_EQ(ro.status, "omega_equilibrium");
   EXPECT_LE(ro.steps, ra.steps);
-  EXPECT_GT(ro.omega.n_cells, 5);
-  EXPECT_NEAR(ro.omega.g, ra.omega.g, 0.01);
+  EXPECT_GT(ro.region.n_cells, 5);
+  EXPECT_NEAR(ro.region.g, ra.region.g, 0.01);
   std::filesystem::remove_all(dir);
 }
 
@@ -482,8 +482,8 @@ TEST(ResultTest, ChangedCaseAndEmptyOmegaAreErrors) {
   c.output_prefix = (dir / "r").string();
   c.echo = {{"shape", "sphere"}, {"n_grains", "20"}};
   const RunResult first = run_case(c, true);
-  EXPECT_GT(first.omega.n_cells, 0);
-  EXPECT_NEAR(run_case(c, true).omega.g, first.omega.g, 1e-9);  // the same case: read back (10 digits)
+  EXPECT_GT(first.region.n_cells, 0);
+  EXPECT_NEAR(run_case(c, true).region.g, first.region.g, 1e-9);  // the same case: read back (10 digits)
   Case changed = c;
   changed.seed = 2;
   changed.echo = {{"shape", "sphere"}, {"n_grains", "20"}, {"seed", "2"}};

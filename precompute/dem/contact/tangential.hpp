@@ -16,14 +16,14 @@ inline Eigen::Vector3d in_tangent_plane(const Eigen::Vector3d& xi, const Eigen::
 
 // The tangential force on this body, N. xi: the stored displacement, already in the tangent
 // plane; vt: the partner's (or the wall's) tangential velocity relative to this body; kt, gt:
-// spring (N/m) and dashpot (N s/m); mu: Coulomb coefficient; f_n: the normal force. Leaves in xi
+// spring (N/m) and dashpot (N s/m); friction: Coulomb's coefficient; f_n: the normal force. Leaves in xi
 // the displacement to store (advanced by vt dt unless only evaluating). sliding: set where the
 // force is capped (its dashpot then does not act).
-inline Eigen::Vector3d coulomb_spring(Eigen::Vector3d& xi, const Eigen::Vector3d& vt, double kt, double gt, double mu, double f_n,
+inline Eigen::Vector3d coulomb_spring(Eigen::Vector3d& xi, const Eigen::Vector3d& vt, double kt, double gt, double friction, double f_n,
                                       double dt, bool advance, bool& sliding) {
   if (advance) xi += vt * dt;
   Eigen::Vector3d ft = kt * xi + gt * vt;
-  const double cap = mu * std::max(0.0, f_n), ftn = ft.norm();
+  const double cap = friction * std::max(0.0, f_n), ftn = ft.norm();
   sliding = ftn > cap;
   if (sliding) {  // sliding: the spring holds just the Coulomb force
     ft *= ftn > 0 ? cap / ftn : 0.0;
