@@ -31,12 +31,12 @@ void cmd_shape(const Case& c) {
   std::printf("%s\nspheres=%zu sphere_radius_max=%.6g m bounding_radius=%.6g m\nvolume=%.6g m3 d_env=%.6g m l_env=%.6g m chi=%.6f psi=%.6f\ninertia/mass=%.6g %.6g %.6g m2\n",
               t.description.c_str(), t.spheres.size(), t.max_sphere_radius, t.bounding_radius, t.volume, t.d_env,
               t.l_env, t.chi, t.psi, t.inertia_per_mass.x(), t.inertia_per_mass.y(), t.inertia_per_mass.z());
-  if (c.shape == grainpack::dem::Shape::dendrite) {
+  if (c.grain.shape == grainpack::dem::Shape::dendrite) {
     // How far the contact shape differs from the envelope whose volume enters g (Eq. 10).
-    const double theta = c.theta_deg * std::numbers::pi / 180;
+    const double theta = c.grain.theta_deg * std::numbers::pi / 180;
     const double r = t.max_sphere_radius, protrusion = (1 - t.sphere_inset) * r;
     const auto g_node = grainpack::dem::dendrite_grown_volume(theta, protrusion / t.d_env, 2000000);
-    const auto cv = grainpack::dem::dendrite_contact_volume(theta, c.n_spheres, t.sphere_inset);
+    const auto cv = grainpack::dem::dendrite_contact_volume(theta, c.grain.n_spheres, t.sphere_inset);
     std::printf("arm_reach=%.6g m (envelope %.6g m) sphere_inset=%.6f protrusion=%.6g m grown_volume/envelope=%.4f +- %.4f "
                 "contact_volume/envelope=%.4f +- %.4f\n",
                 t.bounding_radius, t.l_env / 2, t.sphere_inset, protrusion, g_node.ratio, g_node.se, cv.ratio, cv.se);
@@ -48,11 +48,11 @@ void cmd_shape(const Case& c) {
 void cmd_groups(const Case& c) {
   if (!grainpack::dem::has_liquid(c)) throw std::runtime_error("the case has no liquid (fluid = none): no groups");
   const auto& gr = c.groups;
-  const double volume = std::numbers::pi / 6 * c.d_env_m * c.d_env_m * c.d_env_m;  // envelope, m3
+  const double volume = std::numbers::pi / 6 * c.grain.d_env_m * c.grain.d_env_m * c.grain.d_env_m;  // envelope, m3
   std::printf("stokes_number = %.10g\ndensity_ratio = %.10g\nreynolds = %.10g\nv_sed_m_s = %.10g\nv_sed_from = %s\n"
               "fluid_density_kg_m3 = %.10g\nfluid_viscosity_pa_s = %.10g\nbuoyant_weight_n = %.10g\n",
-              gr.stokes, gr.density_ratio, gr.re, gr.v_sed, gr.free_fall ? "free_fall" : "settling", c.fluid_density_kg_m3,
-              c.fluid_viscosity_pa_s, (c.density_kg_m3 - c.fluid_density_kg_m3) * volume * c.gravity_m_s2);
+              gr.stokes, gr.density_ratio, gr.re, gr.v_sed, gr.free_fall ? "free_fall" : "settling", c.liquid.fluid_density_kg_m3,
+              c.liquid.fluid_viscosity_pa_s, (c.grain.density_kg_m3 - c.liquid.fluid_density_kg_m3) * volume * c.integration.gravity_m_s2);
 }
 
 void cmd_lammps_data(const Case& c, const std::string& case_path, const std::string& out) {
@@ -64,13 +64,13 @@ void cmd_lammps_data(const Case& c, const std::string& case_path, const std::str
   const bool clump = ns > 1;
   o.precision(12);
   o << "LAMMPS data file from gp_dem lammps-data " << case_path << "\n\n" << sys.bodies().size() * ns << " atoms\n1 atom types\n\n";
-  o << "0 " << c.domain_m[0] << " xlo xhi\n0 " << c.domain_m[1] << " ylo yhi\n0 " << c.domain_m[2] << " zlo zhi\n\nAtoms # sphere\n\n";
+  o << "0 " << c.scene.domain_m[0] << " xlo xhi\n0 " << c.scene.domain_m[1] << " ylo yhi\n0 " << c.scene.domain_m[2] << " zlo zhi\n\nAtoms # sphere\n\n";
   std::vector<Eigen::Vector3d> p;
   // Sphere density such that each clump's sphere masses sum to the envelope mass (LAMMPS
   // rigid bodies take mass from their atoms; the inertia then differs from ours).
   double vs = 0;
   for (const auto& s : t.spheres) vs += 4.0 / 3.0 * 3.14159265358979 * s.radius * s.radius * s.radius;
-  const double rho = c.density_kg_m3 * t.volume / vs;
+  const double rho = c.grain.density_kg_m3 * t.volume / vs;
   long id = 1;
   for (std::size_t g = 0; g < sys.bodies().size(); ++g) {
     sys.sphere_positions(g, p);
@@ -91,8 +91,8 @@ void cmd_lammps_data(const Case& c, const std::string& case_path, const std::str
 int cmd_measure(Case c, const std::string& file, const std::vector<double>& omega_d) {
   if (!omega_d.empty()) {
     // Omega given anew: the stored state is kept, only the region changes.
-    for (int k = 0; k < 6; ++k) c.omega_m[k] = omega_d[k] * c.d_env_m;
-    if (!(c.omega_m[0] < c.omega_m[1] && c.omega_m[2] < c.omega_m[3] && c.omega_m[4] < c.omega_m[5]))
+    for (int k = 0; k < 6; ++k) c.measurement.omega_m[k] = omega_d[k] * c.grain.d_env_m;
+    if (!(c.measurement.omega_m[0] < c.measurement.omega_m[1] && c.measurement.omega_m[2] < c.measurement.omega_m[3] && c.measurement.omega_m[4] < c.measurement.omega_m[5]))
       throw std::runtime_error("--omega-d: need x0 < x1, y0 < y1, z0 < z1");
   }
   auto t = grainpack::dem::make_template(c);
@@ -103,8 +103,8 @@ int cmd_measure(Case c, const std::string& file, const std::vector<double>& omeg
     grainpack::dem::System sys(c, t);
     sys.load(file);
     const auto centres = grainpack::dem::centres_of(sys);
-    const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed),
-                                                  c.lateral == grainpack::dem::Lateral::periodic);
+    const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.scene.domain_m, c.measurement.omega_m, static_cast<unsigned>(c.scene.seed),
+                                                  c.scene.lateral == grainpack::dem::Lateral::periodic);
     std::printf("t_sim=%.4f s steps=%lld awake=%d/%zu KE=%.3g J g_omega=%.4f se=%.4f cells=%d\n", sys.stats().time,
                 (long long)sys.stats().steps, sys.n_awake(), centres.size(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells);
     return 0;
@@ -139,7 +139,7 @@ int cmd_measure(Case c, const std::string& file, const std::vector<double>& omeg
   }
   std::vector<Eigen::Vector3d> centres;
   for (auto& [k, a] : acc) centres.push_back(a.first / a.second);
-  const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.domain_m, c.omega_m);
+  const auto r = grainpack::dem::packing_in_box(centres, t.volume, c.scene.domain_m, c.measurement.omega_m);
   std::printf("grains=%zu g_omega=%.4f se=%.4f cells=%d\n", centres.size(), r.g, r.g_se, r.n_cells);
   return 0;
 }
@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
     if (*judge) return cmd_judge(results);
     Case c = grainpack::dem::read_case(case_path);
     if (*run) {
-      if (!out.empty()) c.output_prefix = out;
+      if (!out.empty()) c.measurement.output_prefix = out;
       grainpack::dem::run_case(c);
     } else if (*shape) {
       cmd_shape(c);

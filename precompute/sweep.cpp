@@ -192,7 +192,7 @@ std::vector<Job> jobs_of(const Sweep& s) {
 
 dem::Case case_of(const Sweep& s, const Job& j) {
   dem::Case c = dem::parse_case(j.text, s.path + " [" + j.name + "]");
-  c.output_prefix = (fs::path(s.out_dir) / j.name).string();
+  c.measurement.output_prefix = (fs::path(s.out_dir) / j.name).string();
   return c;
 }
 
@@ -202,7 +202,7 @@ dem::Case case_of(const Sweep& s, const Job& j) {
 // not the background drag's.
 double st_of(const dem::Case& c) {
   if (dem::has_liquid(c)) return c.groups.stokes;
-  return 2.0 * c.gravity_m_s2 * c.drag_time_s * c.drag_time_s / c.d_env_m;
+  return 2.0 * c.integration.gravity_m_s2 * c.integration.drag_time_s * c.integration.drag_time_s / c.grain.d_env_m;
 }
 
 using dem::RunState;
@@ -245,7 +245,7 @@ NodeRuns collect_node_runs(const Sweep& s, const std::vector<Job>& jobs) {
     const dem::Case c = case_of(s, j);
     double g, se, chi;
     std::string status, why;
-    const RunState state = run_state(c.output_prefix, g, se, chi, status, why);
+    const RunState state = run_state(c.measurement.output_prefix, g, se, chi, status, why);
     if (state != RunState::counts) {
       if (state == RunState::not_counted) std::fprintf(stderr, "skipping %s: %s\n", j.name.c_str(), why.c_str());
       continue;
@@ -367,7 +367,7 @@ void make_partial_table(const Sweep& s, const std::vector<Job>& jobs, const std:
   for (const auto& j : jobs) {
     double g_node, se, ch;
     std::string status, why;
-    if (run_state(case_of(s, j).output_prefix, g_node, se, ch, status, why) == RunState::counts) done[j.shape][j.st] = 1;
+    if (run_state(case_of(s, j).measurement.output_prefix, g_node, se, ch, status, why) == RunState::counts) done[j.shape][j.st] = 1;
   }
   std::vector<std::size_t> shapes, nodes;
   for (std::size_t a = 0; a < na; ++a)
@@ -429,11 +429,11 @@ void list_jobs(const Sweep& s, const std::vector<Job>& jobs, bool json) {
   int done = 0;
   for (const auto& j : jobs) {
     const dem::Case c = case_of(s, j);
-    const dem::RunVerdict v = dem::judge_run(c.output_prefix);
-    const char* state = v.state != RunState::none ? "done" : fs::exists(c.output_prefix + ".ckpt") ? "started" : "to_do";
+    const dem::RunVerdict v = dem::judge_run(c.measurement.output_prefix);
+    const char* state = v.state != RunState::none ? "done" : fs::exists(c.measurement.output_prefix + ".ckpt") ? "started" : "to_do";
     done += v.state != RunState::none;
     if (json) {
-      nlohmann::ordered_json o = {{"name", j.name}, {"state", state}, {"counts", v.state == RunState::counts}, {"prefix", c.output_prefix}};
+      nlohmann::ordered_json o = {{"name", j.name}, {"state", state}, {"counts", v.state == RunState::counts}, {"prefix", c.measurement.output_prefix}};
       if (v.state != RunState::none) {
         o["g"] = v.g, o["g_se"] = v.g_se, o["chi"] = v.chi, o["status"] = v.status, o["code_version"] = v.code_version;
         if (!v.why.empty()) o["why"] = v.why;
@@ -458,11 +458,11 @@ int run_jobs(const std::vector<Job>& jobs, const Sweep& s, int rank, int size) {
     if (static_cast<int>(k % size) != rank) continue;
     const dem::Case c = case_of(s, jobs[k]);
     try {
-      const std::string result = c.output_prefix + ".result.json";
+      const std::string result = c.measurement.output_prefix + ".result.json";
       bool done_before = fs::exists(result);
       std::optional<JobLock> lock;  // a finished job is only read: no lock
       if (!done_before) {
-        lock.emplace(c.output_prefix + ".lock");
+        lock.emplace(c.measurement.output_prefix + ".lock");
         if (!lock->held()) {
           std::fprintf(stderr, "[rank %d] job %zu/%zu %s: running in another process, skipped\n", rank, k + 1, jobs.size(), jobs[k].name.c_str());
           continue;
@@ -493,7 +493,7 @@ void write_table(const Sweep& s, const std::vector<Job>& all_jobs, const std::st
   }
   if (s.table_path.empty()) throw std::runtime_error(sweep_path + ": no table key: nothing to write");
   int left = 0;
-  for (const auto& j : all_jobs) left += !fs::exists(case_of(s, j).output_prefix + ".result.json");
+  for (const auto& j : all_jobs) left += !fs::exists(case_of(s, j).measurement.output_prefix + ".result.json");
   if (cmd == "run" && left > 0)
     std::fprintf(stderr, "table not written: %d of %zu jobs of the sweep to do\n", left, all_jobs.size());
   else

@@ -69,8 +69,8 @@ struct Groups {
   bool free_fall = false;    // v_sed from Eq. A2 (release = free_fall)
 };
 
-struct Case {
-  // grain
+// The grain: its shape and size.
+struct GrainInputs {
   Shape shape = Shape::dendrite;
   double theta_deg = 45;
   int n_spheres = 527;             // dendrite surface spheres; spheroid axis spheres
@@ -81,25 +81,33 @@ struct Case {
   std::string sphere_file;
   double d_env_m = 7e-3;
   double density_kg_m3 = 1400;
-  // scene
+};
+
+// The scene: how many grains, the box, how they start.
+struct SceneInputs {
   int n_grains = 1000;
   std::array<double, 3> domain_m = {0.084, 0.084, 0.5};
   std::uint64_t seed = 1;
-  // Lateral boundaries: "walls" (semirigid x and y walls, the paper's box) or "periodic" (x and
-  // y periodic: a bulk bed with no side walls; the floor stays a wall).
+  // Semirigid x and y walls (the paper's box), or x and y periodic (a bulk bed with no side
+  // walls; the floor stays a wall).
   Lateral lateral = Lateral::walls;
   double fill_height_m = 0;        // RSA region top (0 = the whole domain height)
   double fill_fraction = 0;        // > 0: the fill region's height is set so its envelope fraction is this
-  // Numerical inputs scaled to the case's own impact speed v (the groups' settling or free-fall
-  // speed, docs/dem_case_format.md "auto"): kn_n_m, sleep/wake speeds and max_time_s given as auto.
-  bool kn_auto = false, sleep_speed_auto = false, wake_speed_auto = false, max_time_auto = false, trace_every_auto = false;
+  Release release = Release::rest;  // terminal: the single-grain settling speed; free_fall: from release_drop_m
+  double release_drop_m = 0.5;     // free-fall drop before the grains reach the fill region (Eq. A2's h)
+};
+
+// The contact model.
+struct ContactInputs {
+  double kn_n_m = 2000;            // sphere-sphere normal stiffness
+  bool kn_auto = false;            // kn_n_m = auto: scaled to the impact speed (resolve.hpp)
   double kn_static_ratio = 5000;   // auto kn: a resting grain compresses a contact by d / this ...
   double kn_impact_n_m = 0;        // ... or kn = this (v / 3.13 m/s)^2, the larger
-  // contact model
-  double kn_n_m = 2000;            // sphere-sphere normal stiffness
   double wall_stiffness_ratio = 0.5;  // semirigid walls: k_wall = ratio * kn
-  double restitution = 0.0;        // 0 = critical damping (the paper's low-St protocol)
+  double restitution = 0.0;        // 0 = critical damping (the paper's low-St protocol); the dry one with a liquid
   double friction = 0.0;           // Coulomb coefficient between grains (0: frictionless, as the paper)
+  double wall_friction = 0;        // Coulomb coefficient between grains and walls
+  double rolling_friction = 0;     // rolling resistance coefficient (torque mu_r R f_n per sphere contact)
   double tangential_stiffness_ratio = 2.0 / 7.0;  // k_t / k_n of the tangential spring
   // Classical Kelvin-Voigt: the dashpot may pull while the spheres still overlap, which gives
   // zero restitution at critical damping (the paper's protocol). false: force clamped at >= 0
@@ -108,8 +116,12 @@ struct Case {
   // The contact dashpots (normal, and tangential where a spring sticks) act on the grain's
   // velocity at the step's end, its partners' at the step's start: one 6 x 6 solve a grain.
   bool implicit_dashpot = false;
+};
+
+// The background drag, the step and the numerical devices.
+struct IntegrationInputs {
   double gravity_m_s2 = 9.81;
-  double drag_time_s = 0.05;       // background drag (the liquid): v decays as exp(-t/tau); 0 = off
+  double drag_time_s = 0.05;       // background drag (no liquid): v decays as exp(-t/tau); 0 = off
   double dt_fraction = 0.05;       // time step as a fraction of the contact duration
   double dt_s = 0;                 // if > 0, the time step itself (overrides dt_fraction)
   double max_overlap_fraction = 0.25;  // abort when an overlap exceeds this x sphere radius
@@ -127,31 +139,41 @@ struct Case {
   // The contact time and so the step grow as its square root; static overlaps do not change.
   // The dynamics then run at St x inertia_scale (recorded in the result as effective_stokes_number).
   double inertia_scale = 1;
-  // sleeping and stopping
+};
+
+// Sleeping and stopping.
+struct StoppingInputs {
   bool sleep = true;
   double sleep_speed_m_s = 2e-4;   // a grain sleeps after sleep_steps below this speed ...
   double sleep_force_fraction = 0.05;  // ... and with net force below this x its weight
   int sleep_steps = 400;
   double wake_speed_m_s = 2e-3;    // a sleeper wakes when hit faster than this
   double max_time_s = 30;          // simulated-time limit
-  // Which grains must be at rest and balanced before the run stops: "all", or "omega": those
-  // with centres below the top of Omega plus stop_margin_d equivalent diameters (the grains that
-  // shape the Voronoi cells measured in Omega), once no other grain moves faster than
-  // wake_speed_m_s; grains still creeping above are left moving.
+  bool sleep_speed_auto = false, wake_speed_auto = false, max_time_auto = false;  // given as auto (resolve.hpp)
+  // Which grains must be at rest and balanced before the run stops: all, or those with centres
+  // below the top of Omega plus stop_margin_d equivalent diameters (the grains that shape the
+  // Voronoi cells measured in Omega), once no other grain moves faster than wake_speed_m_s;
+  // grains still creeping above are left moving.
   StopScope stop_scope = StopScope::all;
   double stop_margin_d = 3;
-  // measurement
-  std::array<double, 6> omega_m = {0.022, 0.062, 0.022, 0.062, 0.010, 0.020};  // x0 x1 y0 y1 z0 z1
-  bool region_in_d = false;       // true: omega given in units of d_env (key omega_d)
+};
+
+// Measurement and outputs.
+struct MeasurementInputs {
+  std::array<double, 6> omega_m = {0.022, 0.062, 0.022, 0.062, 0.010, 0.020};  // Omega: x0 x1 y0 y1 z0 z1
+  bool region_in_d = false;        // true: Omega given in units of d_env (key omega_d)
   bool profile = true;
-  // output
   std::string output_prefix;       // default: case file path without extension
   double checkpoint_wall_s = 30;
   bool vtk = true;
   double progress_wall_s = 2;
   double trace_every_s = 0;        // > 0: g in Omega every this many simulated seconds -> PREFIX.trace.tsv
-  // liquid (none: the paper's model, with the background drag drag_time_s)
-  Fluid fluid = Fluid::none;      // none: the paper's model; Table III presets; custom; or by its groups
+  bool trace_every_auto = false;   // a hundredth of the auto max_time_s
+};
+
+// The liquid (none: the paper's model, with the background drag drag_time_s).
+struct LiquidInputs {
+  Fluid fluid = Fluid::none;       // none: the paper's model; Table III presets; custom; or by its groups
   double fluid_density_kg_m3 = 0;  // custom; otherwise filled from the preset or the groups
   double fluid_viscosity_pa_s = 0;
   double stokes_number = 0;        // fluid = groups: St by Eq. 9 ...
@@ -161,18 +183,24 @@ struct Case {
   bool hindered = true;            // collective settling: liquid velocity of zero net flux, Di Felice voidage
   double slab_height_d = 1;        // slab height for the liquid velocity and voidage, in d_env
   Lubrication lubrication = Lubrication::legendre;  // restitution = restitution x exp(-35 / St_impact)
-  double wall_friction = 0;        // Coulomb coefficient between grains and walls
-  double rolling_friction = 0;     // rolling resistance coefficient (torque mu_r R f_n per sphere contact)
-  Release release = Release::rest;  // terminal: the single-grain settling speed; free_fall: from release_drop_m
-  double release_drop_m = 0.5;     // free-fall drop before the grains reach the fill region (Eq. A2's h)
+};
 
+// A case, in the sections of docs/dem_case_format.md.
+struct Case {
+  GrainInputs grain;
+  SceneInputs scene;
+  ContactInputs contact;
+  IntegrationInputs integration;
+  StoppingInputs stopping;
+  MeasurementInputs measurement;
+  LiquidInputs liquid;
   // The normalised key = value text, for the result file and the checkpoint hash.
   std::vector<std::pair<std::string, std::string>> echo;
   // Resolved (resolve.hpp): the case's groups, from its grain and fluid.
   Groups groups;
 };
 
-inline bool has_liquid(const Case& c) { return c.fluid != Fluid::none; }
+inline bool has_liquid(const Case& c) { return c.liquid.fluid != Fluid::none; }
 // Most grains a case may hold: contact records key grains in 20 bits.
 inline constexpr int kMaxGrains = (1 << 20) - 9;
 // Smallest dendrite apex angle: below it the arms outgrow the clump's sphere budget and the

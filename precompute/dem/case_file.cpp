@@ -55,114 +55,114 @@ using Keys = std::map<std::string, Setter>;
 // The grain: its shape and size.
 void add_grain_keys(Keys& k, Case& cs) {
   k.insert({
-      {"shape", [&](const Ctx& c) { cs.shape = enum_value<Shape>(c, "unknown shape: "); }},
+      {"shape", [&](const Ctx& c) { cs.grain.shape = enum_value<Shape>(c, "unknown shape: "); }},
       {"theta_deg", [&](const Ctx& c) {
-         cs.theta_deg = positive(c);
-         if (cs.theta_deg >= 180) c.fail("must be < 180");
-         if (cs.theta_deg < kMinThetaDeg) c.fail("must be >= 10 (narrower arms outgrow the clump's spheres; placement would take hours)");
+         cs.grain.theta_deg = positive(c);
+         if (cs.grain.theta_deg >= 180) c.fail("must be < 180");
+         if (cs.grain.theta_deg < kMinThetaDeg) c.fail("must be >= 10 (narrower arms outgrow the clump's spheres; placement would take hours)");
        }},
-      {"n_spheres", [&](const Ctx& c) { cs.n_spheres = integer(c, 1); if (cs.n_spheres > 4095) c.fail("must be <= 4095 (contact records key spheres in 12 bits)"); }},
+      {"n_spheres", [&](const Ctx& c) { cs.grain.n_spheres = integer(c, 1); if (cs.grain.n_spheres > 4095) c.fail("must be <= 4095 (contact records key spheres in 12 bits)"); }},
       {"sphere_inset", [&](const Ctx& c) {
-         cs.sphere_inset_volume = c.value == "volume";  // solved for at set-up (make_template)
-         if (cs.sphere_inset_volume) return;
-         cs.sphere_inset = nonneg(c);
-         if (cs.sphere_inset > 1) c.fail("must be in [0, 1], or volume");
+         cs.grain.sphere_inset_volume = c.value == "volume";  // solved for at set-up (make_template)
+         if (cs.grain.sphere_inset_volume) return;
+         cs.grain.sphere_inset = nonneg(c);
+         if (cs.grain.sphere_inset > 1) c.fail("must be in [0, 1], or volume");
        }},
-      {"xi", [&](const Ctx& c) { cs.xi = nonneg(c); if (cs.xi > 1) c.fail("must be in [0, 1]"); }},
-      {"aspect", [&](const Ctx& c) { cs.aspect = number(c, c.value); if (!(cs.aspect >= 1)) c.fail("must be >= 1 (prolate)"); }},
-      {"sphere_file", [&](const Ctx& c) { cs.sphere_file = c.value; }},
-      {"d_env_m", [&](const Ctx& c) { cs.d_env_m = positive(c); }},
-      {"density_kg_m3", [&](const Ctx& c) { cs.density_kg_m3 = positive(c); }},
+      {"xi", [&](const Ctx& c) { cs.grain.xi = nonneg(c); if (cs.grain.xi > 1) c.fail("must be in [0, 1]"); }},
+      {"aspect", [&](const Ctx& c) { cs.grain.aspect = number(c, c.value); if (!(cs.grain.aspect >= 1)) c.fail("must be >= 1 (prolate)"); }},
+      {"sphere_file", [&](const Ctx& c) { cs.grain.sphere_file = c.value; }},
+      {"d_env_m", [&](const Ctx& c) { cs.grain.d_env_m = positive(c); }},
+      {"density_kg_m3", [&](const Ctx& c) { cs.grain.density_kg_m3 = positive(c); }},
   });
 }
 
 // The scene: how many grains, the box, how they start.
 void add_scene_keys(Keys& k, Case& cs) {
   k.insert({
-      {"n_grains", [&](const Ctx& c) { cs.n_grains = integer(c, 1); if (cs.n_grains > kMaxGrains) c.fail("must be <= " + std::to_string(kMaxGrains) + " (contact records key grains in 20 bits)"); }},
-      {"domain_m", [&](const Ctx& c) { cs.domain_m = numbers<3>(c); for (double v : cs.domain_m) if (!(v > 0)) c.fail("sizes must be > 0"); }},
-      {"seed", [&](const Ctx& c) { cs.seed = static_cast<std::uint64_t>(integer(c, 0)); }},
-      {"lateral", [&](const Ctx& c) { cs.lateral = enum_value<Lateral>(c); }},
-      {"fill_height_m", [&](const Ctx& c) { cs.fill_height_m = nonneg(c); }},
-      {"fill_fraction", [&](const Ctx& c) { cs.fill_fraction = positive(c); if (cs.fill_fraction >= 0.38) c.fail("must be below 0.38 (random sequential addition jams)"); }},
-      {"release", [&](const Ctx& c) { cs.release = enum_value<Release>(c); }},
-      {"release_drop_m", [&](const Ctx& c) { cs.release_drop_m = positive(c); }},
+      {"n_grains", [&](const Ctx& c) { cs.scene.n_grains = integer(c, 1); if (cs.scene.n_grains > kMaxGrains) c.fail("must be <= " + std::to_string(kMaxGrains) + " (contact records key grains in 20 bits)"); }},
+      {"domain_m", [&](const Ctx& c) { cs.scene.domain_m = numbers<3>(c); for (double v : cs.scene.domain_m) if (!(v > 0)) c.fail("sizes must be > 0"); }},
+      {"seed", [&](const Ctx& c) { cs.scene.seed = static_cast<std::uint64_t>(integer(c, 0)); }},
+      {"lateral", [&](const Ctx& c) { cs.scene.lateral = enum_value<Lateral>(c); }},
+      {"fill_height_m", [&](const Ctx& c) { cs.scene.fill_height_m = nonneg(c); }},
+      {"fill_fraction", [&](const Ctx& c) { cs.scene.fill_fraction = positive(c); if (cs.scene.fill_fraction >= 0.38) c.fail("must be below 0.38 (random sequential addition jams)"); }},
+      {"release", [&](const Ctx& c) { cs.scene.release = enum_value<Release>(c); }},
+      {"release_drop_m", [&](const Ctx& c) { cs.scene.release_drop_m = positive(c); }},
   });
 }
 
 // The contact model.
 void add_contact_keys(Keys& k, Case& cs) {
   k.insert({
-      {"kn_n_m", [&](const Ctx& c) { cs.kn_auto = c.value == "auto"; if (!cs.kn_auto) cs.kn_n_m = positive(c); }},
-      {"kn_static_ratio", [&](const Ctx& c) { cs.kn_static_ratio = positive(c); }},
-      {"kn_impact_n_m", [&](const Ctx& c) { cs.kn_impact_n_m = positive(c); }},
-      {"wall_stiffness_ratio", [&](const Ctx& c) { cs.wall_stiffness_ratio = positive(c); }},
-      {"restitution", [&](const Ctx& c) { cs.restitution = nonneg(c); if (cs.restitution >= 1) c.fail("must be in [0, 1)"); }},
-      {"friction", [&](const Ctx& c) { cs.friction = nonneg(c); }},
-      {"wall_friction", [&](const Ctx& c) { cs.wall_friction = nonneg(c); }},
-      {"rolling_friction", [&](const Ctx& c) { cs.rolling_friction = nonneg(c); }},
-      {"tangential_stiffness_ratio", [&](const Ctx& c) { cs.tangential_stiffness_ratio = positive(c); if (cs.tangential_stiffness_ratio > 1) c.fail("must be <= 1 (the step is set by the normal stiffness)"); }},
-      {"dashpot_tension", [&](const Ctx& c) { cs.dashpot_tension = boolean(c); }},
-      {"implicit_dashpot", [&](const Ctx& c) { cs.implicit_dashpot = boolean(c); }},
+      {"kn_n_m", [&](const Ctx& c) { cs.contact.kn_auto = c.value == "auto"; if (!cs.contact.kn_auto) cs.contact.kn_n_m = positive(c); }},
+      {"kn_static_ratio", [&](const Ctx& c) { cs.contact.kn_static_ratio = positive(c); }},
+      {"kn_impact_n_m", [&](const Ctx& c) { cs.contact.kn_impact_n_m = positive(c); }},
+      {"wall_stiffness_ratio", [&](const Ctx& c) { cs.contact.wall_stiffness_ratio = positive(c); }},
+      {"restitution", [&](const Ctx& c) { cs.contact.restitution = nonneg(c); if (cs.contact.restitution >= 1) c.fail("must be in [0, 1)"); }},
+      {"friction", [&](const Ctx& c) { cs.contact.friction = nonneg(c); }},
+      {"wall_friction", [&](const Ctx& c) { cs.contact.wall_friction = nonneg(c); }},
+      {"rolling_friction", [&](const Ctx& c) { cs.contact.rolling_friction = nonneg(c); }},
+      {"tangential_stiffness_ratio", [&](const Ctx& c) { cs.contact.tangential_stiffness_ratio = positive(c); if (cs.contact.tangential_stiffness_ratio > 1) c.fail("must be <= 1 (the step is set by the normal stiffness)"); }},
+      {"dashpot_tension", [&](const Ctx& c) { cs.contact.dashpot_tension = boolean(c); }},
+      {"implicit_dashpot", [&](const Ctx& c) { cs.contact.implicit_dashpot = boolean(c); }},
   });
 }
 
 // The background drag, the step and the numerical devices.
 void add_integration_keys(Keys& k, Case& cs) {
   k.insert({
-      {"gravity_m_s2", [&](const Ctx& c) { cs.gravity_m_s2 = nonneg(c); }},
-      {"drag_time_s", [&](const Ctx& c) { cs.drag_time_s = nonneg(c); }},
-      {"dt_fraction", [&](const Ctx& c) { cs.dt_fraction = positive(c); if (cs.dt_fraction > 0.5) c.fail("must be <= 0.5 (unstable beyond)"); }},
-      {"dt_s", [&](const Ctx& c) { cs.dt_s = positive(c); }},
-      {"max_overlap_fraction", [&](const Ctx& c) { cs.max_overlap_fraction = positive(c); }},
-      {"list_skin", [&](const Ctx& c) { cs.list_skin = positive(c); if (cs.list_skin > 2) c.fail("must be <= 2 (the template's cell query reaches 4 sphere radii)"); }},
-      {"number_by_x", [&](const Ctx& c) { cs.number_by_x = boolean(c); }},
-      {"inertia_scale", [&](const Ctx& c) { cs.inertia_scale = positive(c); if (cs.inertia_scale < 1) c.fail("must be >= 1 (it scales the inertia up to lengthen the step)"); }},
-      {"free_flight_steps", [&](const Ctx& c) { cs.free_flight_steps = integer(c, 1); if (cs.free_flight_steps > 4096) c.fail("must be <= 4096"); }},
+      {"gravity_m_s2", [&](const Ctx& c) { cs.integration.gravity_m_s2 = nonneg(c); }},
+      {"drag_time_s", [&](const Ctx& c) { cs.integration.drag_time_s = nonneg(c); }},
+      {"dt_fraction", [&](const Ctx& c) { cs.integration.dt_fraction = positive(c); if (cs.integration.dt_fraction > 0.5) c.fail("must be <= 0.5 (unstable beyond)"); }},
+      {"dt_s", [&](const Ctx& c) { cs.integration.dt_s = positive(c); }},
+      {"max_overlap_fraction", [&](const Ctx& c) { cs.integration.max_overlap_fraction = positive(c); }},
+      {"list_skin", [&](const Ctx& c) { cs.integration.list_skin = positive(c); if (cs.integration.list_skin > 2) c.fail("must be <= 2 (the template's cell query reaches 4 sphere radii)"); }},
+      {"number_by_x", [&](const Ctx& c) { cs.integration.number_by_x = boolean(c); }},
+      {"inertia_scale", [&](const Ctx& c) { cs.integration.inertia_scale = positive(c); if (cs.integration.inertia_scale < 1) c.fail("must be >= 1 (it scales the inertia up to lengthen the step)"); }},
+      {"free_flight_steps", [&](const Ctx& c) { cs.integration.free_flight_steps = integer(c, 1); if (cs.integration.free_flight_steps > 4096) c.fail("must be <= 4096"); }},
   });
 }
 
 // Sleeping and stopping.
 void add_stopping_keys(Keys& k, Case& cs) {
   k.insert({
-      {"sleep", [&](const Ctx& c) { cs.sleep = boolean(c); }},
-      {"sleep_speed_m_s", [&](const Ctx& c) { cs.sleep_speed_auto = c.value == "auto"; if (!cs.sleep_speed_auto) cs.sleep_speed_m_s = positive(c); }},
-      {"sleep_force_fraction", [&](const Ctx& c) { cs.sleep_force_fraction = positive(c); }},
-      {"sleep_steps", [&](const Ctx& c) { cs.sleep_steps = integer(c, 1); }},
-      {"wake_speed_m_s", [&](const Ctx& c) { cs.wake_speed_auto = c.value == "auto"; if (!cs.wake_speed_auto) cs.wake_speed_m_s = positive(c); }},
-      {"max_time_s", [&](const Ctx& c) { cs.max_time_auto = c.value == "auto"; if (!cs.max_time_auto) cs.max_time_s = positive(c); }},
-      {"stop_scope", [&](const Ctx& c) { cs.stop_scope = enum_value<StopScope>(c); }},
-      {"stop_margin_d", [&](const Ctx& c) { cs.stop_margin_d = nonneg(c); }},
+      {"sleep", [&](const Ctx& c) { cs.stopping.sleep = boolean(c); }},
+      {"sleep_speed_m_s", [&](const Ctx& c) { cs.stopping.sleep_speed_auto = c.value == "auto"; if (!cs.stopping.sleep_speed_auto) cs.stopping.sleep_speed_m_s = positive(c); }},
+      {"sleep_force_fraction", [&](const Ctx& c) { cs.stopping.sleep_force_fraction = positive(c); }},
+      {"sleep_steps", [&](const Ctx& c) { cs.stopping.sleep_steps = integer(c, 1); }},
+      {"wake_speed_m_s", [&](const Ctx& c) { cs.stopping.wake_speed_auto = c.value == "auto"; if (!cs.stopping.wake_speed_auto) cs.stopping.wake_speed_m_s = positive(c); }},
+      {"max_time_s", [&](const Ctx& c) { cs.stopping.max_time_auto = c.value == "auto"; if (!cs.stopping.max_time_auto) cs.stopping.max_time_s = positive(c); }},
+      {"stop_scope", [&](const Ctx& c) { cs.stopping.stop_scope = enum_value<StopScope>(c); }},
+      {"stop_margin_d", [&](const Ctx& c) { cs.stopping.stop_margin_d = nonneg(c); }},
   });
 }
 
 // Measurement and outputs.
 void add_measurement_keys(Keys& k, Case& cs) {
   k.insert({
-      {"omega_m", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.region_in_d = false; }},
-      {"omega_d", [&](const Ctx& c) { cs.omega_m = numbers<6>(c); cs.region_in_d = true; }},
-      {"profile", [&](const Ctx& c) { cs.profile = boolean(c); }},
-      {"output_prefix", [&](const Ctx& c) { cs.output_prefix = c.value; }},
-      {"checkpoint_wall_s", [&](const Ctx& c) { cs.checkpoint_wall_s = positive(c); }},
-      {"vtk", [&](const Ctx& c) { cs.vtk = boolean(c); }},
-      {"progress_wall_s", [&](const Ctx& c) { cs.progress_wall_s = positive(c); }},
-      {"trace_every_s", [&](const Ctx& c) { cs.trace_every_auto = c.value == "auto"; if (!cs.trace_every_auto) cs.trace_every_s = nonneg(c); }},
+      {"omega_m", [&](const Ctx& c) { cs.measurement.omega_m = numbers<6>(c); cs.measurement.region_in_d = false; }},
+      {"omega_d", [&](const Ctx& c) { cs.measurement.omega_m = numbers<6>(c); cs.measurement.region_in_d = true; }},
+      {"profile", [&](const Ctx& c) { cs.measurement.profile = boolean(c); }},
+      {"output_prefix", [&](const Ctx& c) { cs.measurement.output_prefix = c.value; }},
+      {"checkpoint_wall_s", [&](const Ctx& c) { cs.measurement.checkpoint_wall_s = positive(c); }},
+      {"vtk", [&](const Ctx& c) { cs.measurement.vtk = boolean(c); }},
+      {"progress_wall_s", [&](const Ctx& c) { cs.measurement.progress_wall_s = positive(c); }},
+      {"trace_every_s", [&](const Ctx& c) { cs.measurement.trace_every_auto = c.value == "auto"; if (!cs.measurement.trace_every_auto) cs.measurement.trace_every_s = nonneg(c); }},
   });
 }
 
 // The liquid.
 void add_liquid_keys(Keys& k, Case& cs) {
   k.insert({
-      {"fluid", [&](const Ctx& c) { cs.fluid = enum_value<Fluid>(c, "unknown fluid: "); }},
-      {"fluid_density_kg_m3", [&](const Ctx& c) { cs.fluid_density_kg_m3 = positive(c); }},
-      {"fluid_viscosity_pa_s", [&](const Ctx& c) { cs.fluid_viscosity_pa_s = positive(c); }},
-      {"stokes_number", [&](const Ctx& c) { cs.stokes_number = positive(c); }},
-      {"density_ratio", [&](const Ctx& c) { cs.density_ratio = positive(c); if (cs.density_ratio >= 1) c.fail("must be < 1 (rho_f / rho_s: the grains must sink)"); }},
-      {"added_mass_coefficient", [&](const Ctx& c) { cs.added_mass_coefficient = nonneg(c); }},
-      {"drag_law", [&](const Ctx& c) { cs.drag_law = enum_value<DragLaw>(c); }},
-      {"hindered", [&](const Ctx& c) { cs.hindered = boolean(c); }},
-      {"slab_height_d", [&](const Ctx& c) { cs.slab_height_d = positive(c); }},
-      {"lubrication", [&](const Ctx& c) { cs.lubrication = enum_value<Lubrication>(c); }},
+      {"fluid", [&](const Ctx& c) { cs.liquid.fluid = enum_value<Fluid>(c, "unknown fluid: "); }},
+      {"fluid_density_kg_m3", [&](const Ctx& c) { cs.liquid.fluid_density_kg_m3 = positive(c); }},
+      {"fluid_viscosity_pa_s", [&](const Ctx& c) { cs.liquid.fluid_viscosity_pa_s = positive(c); }},
+      {"stokes_number", [&](const Ctx& c) { cs.liquid.stokes_number = positive(c); }},
+      {"density_ratio", [&](const Ctx& c) { cs.liquid.density_ratio = positive(c); if (cs.liquid.density_ratio >= 1) c.fail("must be < 1 (rho_f / rho_s: the grains must sink)"); }},
+      {"added_mass_coefficient", [&](const Ctx& c) { cs.liquid.added_mass_coefficient = nonneg(c); }},
+      {"drag_law", [&](const Ctx& c) { cs.liquid.drag_law = enum_value<DragLaw>(c); }},
+      {"hindered", [&](const Ctx& c) { cs.liquid.hindered = boolean(c); }},
+      {"slab_height_d", [&](const Ctx& c) { cs.liquid.slab_height_d = positive(c); }},
+      {"lubrication", [&](const Ctx& c) { cs.liquid.lubrication = enum_value<Lubrication>(c); }},
   });
 }
 
@@ -210,21 +210,21 @@ struct Reading {
 void check_shape(Reading& r) {
   const Case& cs = r.cs;
   std::vector<std::string> required = {"shape", "n_grains", "domain_m"};
-  if (cs.shape == Shape::dendrite) required.push_back("theta_deg");
-  if (cs.shape == Shape::globular) required.push_back("xi");
-  if (cs.shape == Shape::spheroid) required.push_back("aspect");
-  if (cs.shape == Shape::file) required.push_back("sphere_file");
+  if (cs.grain.shape == Shape::dendrite) required.push_back("theta_deg");
+  if (cs.grain.shape == Shape::globular) required.push_back("xi");
+  if (cs.grain.shape == Shape::spheroid) required.push_back("aspect");
+  if (cs.grain.shape == Shape::file) required.push_back("sphere_file");
   std::string missing;
   for (const auto& k : required)
     if (!r.seen.count(k)) missing += (missing.empty() ? "" : ", ") + k;
   if (!missing.empty()) throw std::runtime_error(r.name + ": missing required key(s): " + missing + " (docs/dem_case_format.md)");
-  if (cs.shape == Shape::dendrite && cs.n_spheres < 6) {
-    Ctx w{r.name, r.given("n_spheres") ? r.key_line["n_spheres"] : r.line, "n_spheres", std::to_string(cs.n_spheres)};
+  if (cs.grain.shape == Shape::dendrite && cs.grain.n_spheres < 6) {
+    Ctx w{r.name, r.given("n_spheres") ? r.key_line["n_spheres"] : r.line, "n_spheres", std::to_string(cs.grain.n_spheres)};
     w.fail("a dendrite needs at least 6 contact spheres (one per arm)");
   }
-  if (r.given("sphere_inset") && cs.shape != Shape::dendrite)
+  if (r.given("sphere_inset") && cs.grain.shape != Shape::dendrite)
     r.at("sphere_inset").fail("applies to shape = dendrite only (the other shapes' spheres are the shape itself)");
-  if (cs.stop_scope == StopScope::omega && !cs.sleep)
+  if (cs.stopping.stop_scope == StopScope::omega && !cs.stopping.sleep)
     r.at("stop_scope").fail("needs sleep = true (the region's rest is decided by its grains sleeping)");
 }
 
@@ -235,23 +235,23 @@ void check_and_resolve_liquid(Reading& r) {
     for (const char* k : {"fluid_density_kg_m3", "fluid_viscosity_pa_s", "stokes_number", "density_ratio", "added_mass_coefficient",
                           "drag_law", "hindered", "slab_height_d", "lubrication"})
       if (r.given(k)) r.at(k).fail("applies only with a liquid (set fluid)");
-    if (cs.release == Release::terminal) r.at("release").fail("needs a liquid (set fluid): the settling speed is the liquid's");
+    if (cs.scene.release == Release::terminal) r.at("release").fail("needs a liquid (set fluid): the settling speed is the liquid's");
     return;
   }
-  if (r.given("drag_time_s") && cs.drag_time_s > 0)
+  if (r.given("drag_time_s") && cs.integration.drag_time_s > 0)
     r.at("drag_time_s").fail("is the liquid-free model's background drag; with fluid set the liquid's drag applies");
-  cs.drag_time_s = 0;
-  const bool custom = cs.fluid == Fluid::custom, groups = cs.fluid == Fluid::groups;
+  cs.integration.drag_time_s = 0;
+  const bool custom = cs.liquid.fluid == Fluid::custom, groups = cs.liquid.fluid == Fluid::groups;
   auto needs = [&](const char* k, bool with, const char* fluid) {
     if (r.given(k) == with) return;
-    Ctx w = r.given(k) ? r.at(k) : Ctx{r.name, r.line, "fluid", to_string(cs.fluid)};
+    Ctx w = r.given(k) ? r.at(k) : Ctx{r.name, r.line, "fluid", to_string(cs.liquid.fluid)};
     w.fail(with ? std::string("fluid = ") + fluid + " needs " + k : std::string("applies only with fluid = ") + fluid);
   };
   for (const char* k : {"fluid_density_kg_m3", "fluid_viscosity_pa_s"}) needs(k, custom, "custom");
   for (const char* k : {"stokes_number", "density_ratio"}) needs(k, groups, "groups");
-  if (custom && !(cs.fluid_density_kg_m3 < cs.density_kg_m3))
+  if (custom && !(cs.liquid.fluid_density_kg_m3 < cs.grain.density_kg_m3))
     r.at("fluid_density_kg_m3").fail("must be below density_kg_m3 (the grains must sink)");
-  if (!groups && !custom && !(fluid_preset(to_string(cs.fluid)).density_kg_m3 < cs.density_kg_m3))
+  if (!groups && !custom && !(fluid_preset(to_string(cs.liquid.fluid)).density_kg_m3 < cs.grain.density_kg_m3))
     r.at("fluid").fail("is denser than the grains (density_kg_m3)");
   try {
     resolve_liquid(cs);
@@ -263,14 +263,14 @@ void check_and_resolve_liquid(Reading& r) {
 // The inputs given as auto: which keys they need, then resolve_auto.
 void check_and_resolve_auto(Reading& r) {
   Case& cs = r.cs;
-  if (cs.fill_fraction > 0 && r.given("fill_height_m")) r.at("fill_height_m").fail("give fill_height_m or fill_fraction, not both");
-  if (cs.trace_every_auto && !cs.max_time_auto) r.at("trace_every_s").fail("auto (a hundredth of max_time_s) needs max_time_s = auto");
+  if (cs.scene.fill_fraction > 0 && r.given("fill_height_m")) r.at("fill_height_m").fail("give fill_height_m or fill_fraction, not both");
+  if (cs.measurement.trace_every_auto && !cs.stopping.max_time_auto) r.at("trace_every_s").fail("auto (a hundredth of max_time_s) needs max_time_s = auto");
   for (const char* k : {"kn_static_ratio", "kn_impact_n_m"})
-    if (r.given(k) && !cs.kn_auto) r.at(k).fail("applies only with kn_n_m = auto");
-  if (cs.kn_auto || cs.sleep_speed_auto || cs.wake_speed_auto || cs.max_time_auto) {
-    const char* first = cs.kn_auto ? "kn_n_m" : cs.sleep_speed_auto ? "sleep_speed_m_s" : cs.wake_speed_auto ? "wake_speed_m_s" : "max_time_s";
+    if (r.given(k) && !cs.contact.kn_auto) r.at(k).fail("applies only with kn_n_m = auto");
+  if (cs.contact.kn_auto || cs.stopping.sleep_speed_auto || cs.stopping.wake_speed_auto || cs.stopping.max_time_auto) {
+    const char* first = cs.contact.kn_auto ? "kn_n_m" : cs.stopping.sleep_speed_auto ? "sleep_speed_m_s" : cs.stopping.wake_speed_auto ? "wake_speed_m_s" : "max_time_s";
     if (!has_liquid(cs)) r.at(first).fail("auto scales to the liquid's settling speed: it needs a liquid (set fluid)");
-    if (cs.kn_auto && !r.given("kn_impact_n_m")) r.at("kn_n_m").fail("kn_n_m = auto needs kn_impact_n_m (the stiffness at a 3.13 m/s impact)");
+    if (cs.contact.kn_auto && !r.given("kn_impact_n_m")) r.at("kn_n_m").fail("kn_n_m = auto needs kn_impact_n_m (the stiffness at a 3.13 m/s impact)");
   }
   try {
     resolve_auto(cs);
@@ -283,16 +283,16 @@ void check_and_resolve_auto(Reading& r) {
 // diameters (14.1421 d), which the measurement clips.
 void check_omega(Reading& r) {
   const Case& cs = r.cs;
-  const auto& o = cs.omega_m;
+  const auto& o = cs.measurement.omega_m;
   if (!(o[0] < o[1] && o[2] < o[3] && o[4] < o[5])) {
     Ctx w{r.name, r.line, "omega", ""};
     w.fail("region must have x0 < x1, y0 < y1, z0 < z1");
   }
-  const double tol = 1e-5 * std::max(cs.domain_m[0], cs.domain_m[1]);
-  if ((r.given("omega_d") || r.given("omega_m")) && (o[0] < -tol || o[1] > cs.domain_m[0] + tol || o[2] < -tol || o[3] > cs.domain_m[1] + tol)) {
+  const double tol = 1e-5 * std::max(cs.scene.domain_m[0], cs.scene.domain_m[1]);
+  if ((r.given("omega_d") || r.given("omega_m")) && (o[0] < -tol || o[1] > cs.scene.domain_m[0] + tol || o[2] < -tol || o[3] > cs.scene.domain_m[1] + tol)) {
     char msg[240];
     std::snprintf(msg, sizeof msg, "reaches outside the domain in x or y (x %.9g to %.9g m, y %.9g to %.9g m; domain_m %.9g x %.9g m)",
-                  o[0], o[1], o[2], o[3], cs.domain_m[0], cs.domain_m[1]);
+                  o[0], o[1], o[2], o[3], cs.scene.domain_m[0], cs.scene.domain_m[1]);
     Ctx w = r.at(r.given("omega_d") ? "omega_d" : "omega_m");
     w.value = "";
     w.fail(msg);
@@ -316,10 +316,10 @@ Case parse_case(const std::string& text, const std::string& name) {
   }
   r.line = std::max(r.line, static_cast<int>(std::count(text.begin(), text.end(), '\n')));
   check_shape(r);
-  if (cs.region_in_d)
-    for (double& v : cs.omega_m) v *= cs.d_env_m;
+  if (cs.measurement.region_in_d)
+    for (double& v : cs.measurement.omega_m) v *= cs.grain.d_env_m;
   check_and_resolve_liquid(r);
-  if (r.given("release_drop_m") && cs.release != Release::free_fall) r.at("release_drop_m").fail("applies only with release = free_fall");
+  if (r.given("release_drop_m") && cs.scene.release != Release::free_fall) r.at("release_drop_m").fail("applies only with release = free_fall");
   check_and_resolve_auto(r);
   check_omega(r);
   return cs;
@@ -331,10 +331,10 @@ Case read_case(const std::string& path) {
   std::ostringstream buf;
   buf << in.rdbuf();
   Case c = parse_case(buf.str(), path);
-  if (c.output_prefix.empty()) {
+  if (c.measurement.output_prefix.empty()) {
     const auto dot = path.rfind('.');
     const auto slash = path.rfind('/');
-    c.output_prefix = (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? path.substr(0, dot) : path;
+    c.measurement.output_prefix = (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? path.substr(0, dot) : path;
   }
   return c;
 }

@@ -101,7 +101,7 @@ void System::load(const std::string& path) {
   if (hash != case_hash(case_) && hash != legacy_case_hash(case_))
     throw std::runtime_error(path + ": checkpoint belongs to a different case");
   get(s, pos, n, path);
-  if (n != static_cast<std::uint64_t>(case_.n_grains)) throw std::runtime_error(path + ": grain count differs");
+  if (n != static_cast<std::uint64_t>(case_.scene.n_grains)) throw std::runtime_error(path + ": grain count differs");
   get(s, pos, stats_.steps, path);
   get(s, pos, stats_.time, path);
   get(s, pos, stats_.max_overlap_frac, path);

@@ -165,7 +165,7 @@ template <bool kEvaluateOnly>
   max_overlap = std::max(max_overlap, delta / std::min(ri, rj));
   ++n_contacts;
   // A sleeper wakes when hit, or with friction when rubbed, faster than wake_speed.
-  if (!kEvaluateOnly && B.asleep && (grain_contact_.frictional() ? (vb - va).norm() : std::abs(vn)) > case_.wake_speed_m_s)
+  if (!kEvaluateOnly && B.asleep && (grain_contact_.frictional() ? (vb - va).norm() : std::abs(vn)) > case_.stopping.wake_speed_m_s)
     std::atomic_ref<std::uint8_t>(wake_flag_[b]).store(1, std::memory_order_relaxed);
 }
 
@@ -311,7 +311,7 @@ const Vector3d kWallNormals[5] = {Vector3d(1, 0, 0), Vector3d(-1, 0, 0), Vector3
 void System::wall_hits(std::size_t a, bool side_wall, std::vector<WallHit>& hits, int n_wall[5]) const {
   const Body& A = bodies_[a];
   const Matrix3d& R = poses_.rot[a];
-  const auto& L = case_.domain_m;
+  const auto& L = case_.scene.domain_m;
   // Only the floor within reach (periodic, or far from the side walls): a sphere's height alone
   // decides, and only those within reach of it are moved.
   const bool floor_only = !side_wall;

@@ -102,15 +102,15 @@ void System::contact_forces() {
   stats_.max_overlap_frac = max_overlap;
   stats_.contact_evals += contacts;
   if (memory_) history_.merge(bodies_, threads_, par_);
-  if (max_overlap > case_.max_overlap_fraction)
+  if (max_overlap > case_.integration.max_overlap_fraction)
     throw std::runtime_error("overlap reached " + std::to_string(max_overlap) + " of a sphere radius (limit " +
-                             std::to_string(case_.max_overlap_fraction) +
+                             std::to_string(case_.integration.max_overlap_fraction) +
                              "): contacts too soft or time step too large; raise kn_n_m or lower dt_fraction");
 }
 
 // Every moving grain advanced over the step (or flown to the next flight boundary).
 void System::advance_grains() {
-  const double decay = case_.drag_time_s > 0 ? std::exp(-dt_ / case_.drag_time_s) : 1.0;
+  const double decay = case_.integration.drag_time_s > 0 ? std::exp(-dt_ / case_.integration.drag_time_s) : 1.0;
   // The liquid's voidage and velocity from this step's grain positions and velocities.
   if (fluid_.hindered) fluid_.build_slabs();
   int bad = -1;

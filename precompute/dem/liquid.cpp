@@ -64,16 +64,16 @@ double viscosity_for_stokes(double st, double rho_s, double rho_f, double d, dou
 
 Liquid make_liquid(const Case& c, double volume) {
   Liquid l;
-  l.rho_s = c.density_kg_m3;
-  l.d = c.d_env_m;
+  l.rho_s = c.grain.density_kg_m3;
+  l.d = c.grain.d_env_m;
   l.volume = volume;
   l.on = has_liquid(c);
   if (l.on) {
-    l.rho_f = c.fluid_density_kg_m3;
-    l.mu = c.fluid_viscosity_pa_s;
-    l.added_mass_coefficient = c.added_mass_coefficient;
+    l.rho_f = c.liquid.fluid_density_kg_m3;
+    l.mu = c.liquid.fluid_viscosity_pa_s;
+    l.added_mass_coefficient = c.liquid.added_mass_coefficient;
   }
-  l.buoyant_weight = (l.rho_s - l.rho_f) * volume * c.gravity_m_s2;
+  l.buoyant_weight = (l.rho_s - l.rho_f) * volume * c.integration.gravity_m_s2;
   l.translational_mass = (l.rho_s + l.added_mass_coefficient * l.rho_f) * volume;
   l.rotational_drag = std::numbers::pi * l.mu * l.d * l.d * l.d;
   return l;

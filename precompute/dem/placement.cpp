@@ -37,13 +37,13 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
 
 
 void System::initialise() {
-  const std::size_t n = static_cast<std::size_t>(case_.n_grains);
+  const std::size_t n = static_cast<std::size_t>(case_.scene.n_grains);
   bodies_.assign(n, Body{});
   reset_derived();
-  std::mt19937_64 rng(case_.seed);
+  std::mt19937_64 rng(case_.scene.seed);
   const double r_bound = tmpl_.bounding_radius;
-  const auto& L = case_.domain_m;
-  const double top = case_.fill_height_m > 0 ? std::min(case_.fill_height_m, L[2]) : L[2];
+  const auto& L = case_.scene.domain_m;
+  const double top = case_.scene.fill_height_m > 0 ? std::min(case_.scene.fill_height_m, L[2]) : L[2];
   if (L[0] < 2 * r_bound || L[1] < 2 * r_bound || L[2] < 2 * r_bound)
     throw std::runtime_error("domain_m smaller than one grain (bounding diameter " + std::to_string(2 * r_bound) + " m)");
   if (top < 2 * r_bound)
@@ -104,14 +104,14 @@ void System::initialise() {
       throw std::runtime_error("random sequential addition placed only " + std::to_string(g) + " of " +
                                std::to_string(n) + " grains: enlarge domain_m or fill_height_m");
   }
-  if (case_.number_by_x)  // the threads' slabs' order (order_by_x), made the grains' own
+  if (case_.integration.number_by_x)  // the threads' slabs' order (order_by_x), made the grains' own
     std::stable_sort(bodies_.begin(), bodies_.end(), [&](const Body& p, const Body& q) { return boundary_.wrapped_x(p.x) < boundary_.wrapped_x(q.x); });
   // Release speed: at rest, at the single-grain settling speed (the grains enter the region from
   // a column long enough to reach it), or after a free fall from release_drop_m (Eq. A2): the
   // part of the column they cross unhindered is skipped, not simulated.
   double v0 = 0;
-  if (case_.release == Release::free_fall) v0 = grainpack::detail::free_fall_velocity(case_.gravity_m_s2, case_.release_drop_m);
-  if (case_.release == Release::terminal) v0 = case_.groups.v_sed;
+  if (case_.scene.release == Release::free_fall) v0 = grainpack::detail::free_fall_velocity(case_.integration.gravity_m_s2, case_.scene.release_drop_m);
+  if (case_.scene.release == Release::terminal) v0 = case_.groups.v_sed;
   for (auto& b : bodies_) b.v = Vector3d(0, 0, -v0);
   for (std::size_t g = 0; g < n; ++g) poses_.update_world(g, bodies_[g]);
   stats_ = Stats{};

@@ -50,20 +50,20 @@ const std::vector<const char*>& enum_names<DragLaw>() {
 
 void resolve_liquid(Case& c) {
   if (!has_liquid(c)) return;
-  if (c.fluid == Fluid::groups) {
-    c.fluid_density_kg_m3 = c.density_ratio * c.density_kg_m3;
-    if (c.release == Release::free_fall) {
+  if (c.liquid.fluid == Fluid::groups) {
+    c.liquid.fluid_density_kg_m3 = c.liquid.density_ratio * c.grain.density_kg_m3;
+    if (c.scene.release == Release::free_fall) {
       // St of the impact after the fall (Eq. A2's speed, as case_groups reports it): Eq. 9 solved
       // for the viscosity directly.
-      const double v = grainpack::detail::free_fall_velocity(c.gravity_m_s2, c.release_drop_m);
-      c.fluid_viscosity_pa_s = c.density_kg_m3 * c.d_env_m * v / (9.0 * c.stokes_number);
+      const double v = grainpack::detail::free_fall_velocity(c.integration.gravity_m_s2, c.scene.release_drop_m);
+      c.liquid.fluid_viscosity_pa_s = c.grain.density_kg_m3 * c.grain.d_env_m * v / (9.0 * c.liquid.stokes_number);
     } else {
-      c.fluid_viscosity_pa_s = viscosity_for_stokes(c.stokes_number, c.density_kg_m3, c.fluid_density_kg_m3, c.d_env_m, c.gravity_m_s2);
+      c.liquid.fluid_viscosity_pa_s = viscosity_for_stokes(c.liquid.stokes_number, c.grain.density_kg_m3, c.liquid.fluid_density_kg_m3, c.grain.d_env_m, c.integration.gravity_m_s2);
     }
-  } else if (c.fluid != Fluid::custom) {
-    const FluidProperties f = fluid_preset(to_string(c.fluid));
-    c.fluid_density_kg_m3 = f.density_kg_m3;
-    c.fluid_viscosity_pa_s = f.viscosity_pa_s;
+  } else if (c.liquid.fluid != Fluid::custom) {
+    const FluidProperties f = fluid_preset(to_string(c.liquid.fluid));
+    c.liquid.fluid_density_kg_m3 = f.density_kg_m3;
+    c.liquid.fluid_viscosity_pa_s = f.viscosity_pa_s;
   }
   c.groups = case_groups(c);
 }
@@ -71,37 +71,37 @@ void resolve_liquid(Case& c) {
 Groups case_groups(const Case& c) {
   Groups gr;
   if (!has_liquid(c)) return gr;
-  const double rs = c.density_kg_m3, rf = c.fluid_density_kg_m3, mu = c.fluid_viscosity_pa_s, d = c.d_env_m;
+  const double rs = c.grain.density_kg_m3, rf = c.liquid.fluid_density_kg_m3, mu = c.liquid.fluid_viscosity_pa_s, d = c.grain.d_env_m;
   gr.density_ratio = rf / rs;
-  gr.free_fall = c.release == Release::free_fall;
-  gr.v_sed = gr.free_fall ? grainpack::detail::free_fall_velocity(c.gravity_m_s2, c.release_drop_m)
-                          : settling_speed(c.drag_law, rs, rf, mu, d, c.gravity_m_s2);
+  gr.free_fall = c.scene.release == Release::free_fall;
+  gr.v_sed = gr.free_fall ? grainpack::detail::free_fall_velocity(c.integration.gravity_m_s2, c.scene.release_drop_m)
+                          : settling_speed(c.liquid.drag_law, rs, rf, mu, d, c.integration.gravity_m_s2);
   gr.re = rf * d * gr.v_sed / mu;
   gr.stokes = grainpack::detail::stokes_number(rs, d, gr.v_sed, mu);
   return gr;
 }
 
 void resolve_auto(Case& cs) {
-  const double volume = std::numbers::pi / 6 * cs.d_env_m * cs.d_env_m * cs.d_env_m;
-  const double area = cs.domain_m[0] * cs.domain_m[1], column = cs.n_grains * volume / area;  // m of solid
-  if (cs.fill_fraction > 0) {
-    cs.fill_height_m = column / cs.fill_fraction;
-    if (cs.fill_height_m > cs.domain_m[2])
-      throw ResolveError("fill_fraction", "needs a fill region " + std::to_string(cs.fill_height_m) + " m tall, above the domain's height");
+  const double volume = std::numbers::pi / 6 * cs.grain.d_env_m * cs.grain.d_env_m * cs.grain.d_env_m;
+  const double area = cs.scene.domain_m[0] * cs.scene.domain_m[1], column = cs.scene.n_grains * volume / area;  // m of solid
+  if (cs.scene.fill_fraction > 0) {
+    cs.scene.fill_height_m = column / cs.scene.fill_fraction;
+    if (cs.scene.fill_height_m > cs.scene.domain_m[2])
+      throw ResolveError("fill_fraction", "needs a fill region " + std::to_string(cs.scene.fill_height_m) + " m tall, above the domain's height");
   }
-  if (!(cs.kn_auto || cs.sleep_speed_auto || cs.wake_speed_auto || cs.max_time_auto)) return;
+  if (!(cs.contact.kn_auto || cs.stopping.sleep_speed_auto || cs.stopping.wake_speed_auto || cs.stopping.max_time_auto)) return;
   const double v = cs.groups.v_sed;
-  if (cs.kn_auto) {
-    const double w = (cs.density_kg_m3 - cs.fluid_density_kg_m3) * volume * cs.gravity_m_s2;
-    cs.kn_n_m = std::max(cs.kn_static_ratio * w / cs.d_env_m, cs.kn_impact_n_m * (v / 3.13) * (v / 3.13));
+  if (cs.contact.kn_auto) {
+    const double w = (cs.grain.density_kg_m3 - cs.liquid.fluid_density_kg_m3) * volume * cs.integration.gravity_m_s2;
+    cs.contact.kn_n_m = std::max(cs.contact.kn_static_ratio * w / cs.grain.d_env_m, cs.contact.kn_impact_n_m * (v / 3.13) * (v / 3.13));
   }
-  if (cs.sleep_speed_auto) cs.sleep_speed_m_s = std::min(0.004 * v, 2e-3);
-  if (cs.wake_speed_auto) cs.wake_speed_m_s = std::min(0.02 * v, 2e-2);
-  if (cs.max_time_auto) {
-    const double top = cs.fill_height_m > 0 ? std::min(cs.fill_height_m, cs.domain_m[2]) : cs.domain_m[2];
+  if (cs.stopping.sleep_speed_auto) cs.stopping.sleep_speed_m_s = std::min(0.004 * v, 2e-3);
+  if (cs.stopping.wake_speed_auto) cs.stopping.wake_speed_m_s = std::min(0.02 * v, 2e-2);
+  if (cs.stopping.max_time_auto) {
+    const double top = cs.scene.fill_height_m > 0 ? std::min(cs.scene.fill_height_m, cs.scene.domain_m[2]) : cs.scene.domain_m[2];
     const double phi = column / top;
-    cs.max_time_s = std::max(10.0, 2.0 * column / (phi * std::pow(1 - phi, 4.65) * v));
-    if (cs.trace_every_auto) cs.trace_every_s = cs.max_time_s / 100;
+    cs.stopping.max_time_s = std::max(10.0, 2.0 * column / (phi * std::pow(1 - phi, 4.65) * v));
+    if (cs.measurement.trace_every_auto) cs.measurement.trace_every_s = cs.stopping.max_time_s / 100;
   }
 }
 
@@ -139,28 +139,28 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
     return s;
   };
   std::vector<std::pair<std::string, std::string>> r = {
-      {"shape", to_string(c.shape)}, {"theta_deg", fmt(c.theta_deg)}, {"n_spheres", std::to_string(c.n_spheres)},
-      {"sphere_inset", c.sphere_inset_volume ? "volume" : fmt(c.sphere_inset)}, {"xi", fmt(c.xi)}, {"aspect", fmt(c.aspect)},
-      {"sphere_file", c.sphere_file}, {"d_env_m", fmt(c.d_env_m)}, {"density_kg_m3", fmt(c.density_kg_m3)},
-      {"n_grains", std::to_string(c.n_grains)}, {"domain_m", arr(c.domain_m)}, {"lateral", to_string(c.lateral)}, {"seed", std::to_string(c.seed)},
-      {"fill_height_m", fmt(c.fill_height_m)}, {"kn_n_m", fmt(c.kn_n_m)}, {"wall_stiffness_ratio", fmt(c.wall_stiffness_ratio)},
-      {"restitution", fmt(c.restitution)}, {"friction", fmt(c.friction)},
-      {"tangential_stiffness_ratio", fmt(c.tangential_stiffness_ratio)}, {"dashpot_tension", b(c.dashpot_tension)},
-      {"implicit_dashpot", b(c.implicit_dashpot)},
-      {"gravity_m_s2", fmt(c.gravity_m_s2)}, {"drag_time_s", fmt(c.drag_time_s)}, {"dt_fraction", fmt(c.dt_fraction)},
-      {"dt_s", fmt(c.dt_s)}, {"max_overlap_fraction", fmt(c.max_overlap_fraction)}, {"list_skin", fmt(c.list_skin)},
-      {"free_flight_steps", std::to_string(c.free_flight_steps)}, {"number_by_x", b(c.number_by_x)},
-      {"inertia_scale", fmt(c.inertia_scale)},
-      {"sleep", b(c.sleep)}, {"sleep_speed_m_s", fmt(c.sleep_speed_m_s)}, {"sleep_force_fraction", fmt(c.sleep_force_fraction)},
-      {"sleep_steps", std::to_string(c.sleep_steps)}, {"wake_speed_m_s", fmt(c.wake_speed_m_s)}, {"max_time_s", fmt(c.max_time_s)},
-      {"stop_scope", to_string(c.stop_scope)}, {"stop_margin_d", fmt(c.stop_margin_d)}, {"omega_m", arr(c.omega_m)},
-      {"profile", b(c.profile)}, {"output_prefix", c.output_prefix}, {"checkpoint_wall_s", fmt(c.checkpoint_wall_s)},
-      {"vtk", b(c.vtk)}, {"progress_wall_s", fmt(c.progress_wall_s)}, {"trace_every_s", fmt(c.trace_every_s)},
-      {"fluid", to_string(c.fluid)}, {"fluid_density_kg_m3", fmt(c.fluid_density_kg_m3)}, {"fluid_viscosity_pa_s", fmt(c.fluid_viscosity_pa_s)},
-      {"stokes_number", fmt(c.stokes_number)}, {"density_ratio", fmt(c.density_ratio)},
-      {"added_mass_coefficient", fmt(c.added_mass_coefficient)}, {"drag_law", to_string(c.drag_law)}, {"hindered", b(c.hindered)},
-      {"slab_height_d", fmt(c.slab_height_d)}, {"lubrication", to_string(c.lubrication)}, {"wall_friction", fmt(c.wall_friction)},
-      {"rolling_friction", fmt(c.rolling_friction)}, {"release", to_string(c.release)}, {"release_drop_m", fmt(c.release_drop_m)},
+      {"shape", to_string(c.grain.shape)}, {"theta_deg", fmt(c.grain.theta_deg)}, {"n_spheres", std::to_string(c.grain.n_spheres)},
+      {"sphere_inset", c.grain.sphere_inset_volume ? "volume" : fmt(c.grain.sphere_inset)}, {"xi", fmt(c.grain.xi)}, {"aspect", fmt(c.grain.aspect)},
+      {"sphere_file", c.grain.sphere_file}, {"d_env_m", fmt(c.grain.d_env_m)}, {"density_kg_m3", fmt(c.grain.density_kg_m3)},
+      {"n_grains", std::to_string(c.scene.n_grains)}, {"domain_m", arr(c.scene.domain_m)}, {"lateral", to_string(c.scene.lateral)}, {"seed", std::to_string(c.scene.seed)},
+      {"fill_height_m", fmt(c.scene.fill_height_m)}, {"kn_n_m", fmt(c.contact.kn_n_m)}, {"wall_stiffness_ratio", fmt(c.contact.wall_stiffness_ratio)},
+      {"restitution", fmt(c.contact.restitution)}, {"friction", fmt(c.contact.friction)},
+      {"tangential_stiffness_ratio", fmt(c.contact.tangential_stiffness_ratio)}, {"dashpot_tension", b(c.contact.dashpot_tension)},
+      {"implicit_dashpot", b(c.contact.implicit_dashpot)},
+      {"gravity_m_s2", fmt(c.integration.gravity_m_s2)}, {"drag_time_s", fmt(c.integration.drag_time_s)}, {"dt_fraction", fmt(c.integration.dt_fraction)},
+      {"dt_s", fmt(c.integration.dt_s)}, {"max_overlap_fraction", fmt(c.integration.max_overlap_fraction)}, {"list_skin", fmt(c.integration.list_skin)},
+      {"free_flight_steps", std::to_string(c.integration.free_flight_steps)}, {"number_by_x", b(c.integration.number_by_x)},
+      {"inertia_scale", fmt(c.integration.inertia_scale)},
+      {"sleep", b(c.stopping.sleep)}, {"sleep_speed_m_s", fmt(c.stopping.sleep_speed_m_s)}, {"sleep_force_fraction", fmt(c.stopping.sleep_force_fraction)},
+      {"sleep_steps", std::to_string(c.stopping.sleep_steps)}, {"wake_speed_m_s", fmt(c.stopping.wake_speed_m_s)}, {"max_time_s", fmt(c.stopping.max_time_s)},
+      {"stop_scope", to_string(c.stopping.stop_scope)}, {"stop_margin_d", fmt(c.stopping.stop_margin_d)}, {"omega_m", arr(c.measurement.omega_m)},
+      {"profile", b(c.measurement.profile)}, {"output_prefix", c.measurement.output_prefix}, {"checkpoint_wall_s", fmt(c.measurement.checkpoint_wall_s)},
+      {"vtk", b(c.measurement.vtk)}, {"progress_wall_s", fmt(c.measurement.progress_wall_s)}, {"trace_every_s", fmt(c.measurement.trace_every_s)},
+      {"fluid", to_string(c.liquid.fluid)}, {"fluid_density_kg_m3", fmt(c.liquid.fluid_density_kg_m3)}, {"fluid_viscosity_pa_s", fmt(c.liquid.fluid_viscosity_pa_s)},
+      {"stokes_number", fmt(c.liquid.stokes_number)}, {"density_ratio", fmt(c.liquid.density_ratio)},
+      {"added_mass_coefficient", fmt(c.liquid.added_mass_coefficient)}, {"drag_law", to_string(c.liquid.drag_law)}, {"hindered", b(c.liquid.hindered)},
+      {"slab_height_d", fmt(c.liquid.slab_height_d)}, {"lubrication", to_string(c.liquid.lubrication)}, {"wall_friction", fmt(c.contact.wall_friction)},
+      {"rolling_friction", fmt(c.contact.rolling_friction)}, {"release", to_string(c.scene.release)}, {"release_drop_m", fmt(c.scene.release_drop_m)},
   };
   std::sort(r.begin(), r.end());
   return r;

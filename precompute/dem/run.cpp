@@ -105,27 +105,27 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
   o["g_omega"] = r.region.g;
   o["g_omega_bootstrap_se"] = r.region.g_se;
   o["n_cells_omega"] = r.region.n_cells;
-  o["omega_m"] = c.omega_m;
+  o["omega_m"] = c.measurement.omega_m;
   o["chi"] = r.chi;
   o["psi"] = r.psi;
   o["d_env_m"] = r.d_env;
   o["v_env_m3"] = r.v_env;
   o["n_contact_spheres"] = r.n_spheres;
-  if (c.shape == Shape::dendrite) o["sphere_inset"] = r.sphere_inset;
+  if (c.grain.shape == Shape::dendrite) o["sphere_inset"] = r.sphere_inset;
   o["bed_height_m"] = r.bed_height;
   if (has_liquid(c)) {
     // The case in physical units and by its groups (St by Eq. 9 on the case's own grain and fluid).
     const Groups& gr = c.groups;
-    o["liquid"] = {{"fluid", to_string(c.fluid)}, {"fluid_density_kg_m3", c.fluid_density_kg_m3}, {"fluid_viscosity_pa_s", c.fluid_viscosity_pa_s},
-                   {"drag_law", to_string(c.drag_law)}, {"hindered", c.hindered}, {"lubrication", to_string(c.lubrication)},
-                   {"added_mass_coefficient", c.added_mass_coefficient}, {"release", to_string(c.release)}};
+    o["liquid"] = {{"fluid", to_string(c.liquid.fluid)}, {"fluid_density_kg_m3", c.liquid.fluid_density_kg_m3}, {"fluid_viscosity_pa_s", c.liquid.fluid_viscosity_pa_s},
+                   {"drag_law", to_string(c.liquid.drag_law)}, {"hindered", c.liquid.hindered}, {"lubrication", to_string(c.liquid.lubrication)},
+                   {"added_mass_coefficient", c.liquid.added_mass_coefficient}, {"release", to_string(c.scene.release)}};
     o["groups"] = {{"stokes_number", gr.stokes}, {"density_ratio", gr.density_ratio}, {"v_sed_m_s", gr.v_sed}, {"reynolds", gr.re},
-                   {"v_sed_from", gr.free_fall ? "free fall, Eq. A2" : "settling, Eq. A1"}, {"friction", c.friction},
-                   {"wall_friction", c.wall_friction}, {"rolling_friction", c.rolling_friction}, {"restitution_dry", c.restitution},
+                   {"v_sed_from", gr.free_fall ? "free fall, Eq. A2" : "settling, Eq. A1"}, {"friction", c.contact.friction},
+                   {"wall_friction", c.contact.wall_friction}, {"rolling_friction", c.contact.rolling_friction}, {"restitution_dry", c.contact.restitution},
                    {"chi", r.chi}};
-    if (c.inertia_scale != 1) {  // density scaling: the dynamics' own St
-      o["groups"]["inertia_scale"] = c.inertia_scale;
-      o["groups"]["effective_stokes_number"] = gr.stokes * c.inertia_scale;
+    if (c.integration.inertia_scale != 1) {  // density scaling: the dynamics' own St
+      o["groups"]["inertia_scale"] = c.integration.inertia_scale;
+      o["groups"]["effective_stokes_number"] = gr.stokes * c.integration.inertia_scale;
     }
   }
   o["run"] = {{"steps", r.steps}, {"sim_time_s", r.sim_time}, {"wall_time_s", r.wall_time}, {"dt_s", r.dt},
@@ -134,8 +134,8 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
               {"list_builds", r.list_builds}, {"overlapping_sphere_pairs_evaluated", r.contact_evals}, {"resumed", r.resumed},
               {"threaded_steps", r.threaded_steps},  // since the last resume
               {"final_state_hash", hash_text(r.final_state_hash)}};
-  if (c.free_flight_steps > 1) {
-    o["run"]["free_flight_steps"] = c.free_flight_steps;
+  if (c.integration.free_flight_steps > 1) {
+    o["run"]["free_flight_steps"] = c.integration.free_flight_steps;
     o["run"]["flights"] = r.flights;  // grain flights, since the last resume
     o["run"]["flights_cut_short"] = r.flights_cut_short;
     o["run"]["far_pairs_found_touching"] = r.far_pairs_found_touching;
@@ -168,8 +168,8 @@ nlohmann::json read_result_json(const std::string& path) {
 // checkpoint are dropped, so a killed run ends with the same trace as an uninterrupted one.
 class Trace {
  public:
-  Trace(const Case& c, const System& sys, bool resumed) : c_(c), path_(c.output_prefix + ".trace.tsv") {
-    if (c.trace_every_s <= 0) return;
+  Trace(const Case& c, const System& sys, bool resumed) : c_(c), path_(c.measurement.output_prefix + ".trace.tsv") {
+    if (c.measurement.trace_every_s <= 0) return;
     std::string kept = "# t_s step awake kinetic_energy_J g_omega g_omega_se n_cells z_top_m\n";
     if (resumed) {
       std::ifstream in(path_);
@@ -178,13 +178,13 @@ class Trace {
         if (!line.empty() && line[0] != '#' && std::strtod(line.c_str(), nullptr) <= sys.stats().time) kept += line + "\n";
     }
     detail::write_file_atomic(path_, kept);
-    next_ = (std::floor(sys.stats().time / c.trace_every_s + 1e-9) + 1) * c.trace_every_s;
+    next_ = (std::floor(sys.stats().time / c.measurement.trace_every_s + 1e-9) + 1) * c.measurement.trace_every_s;
     if (!resumed) write(sys);
   }
   void maybe_write(const System& sys) {
-    if (c_.trace_every_s <= 0 || sys.stats().time + 1e-12 < next_) return;
+    if (c_.measurement.trace_every_s <= 0 || sys.stats().time + 1e-12 < next_) return;
     write(sys);
-    next_ += c_.trace_every_s;
+    next_ += c_.measurement.trace_every_s;
   }
 
  private:
@@ -192,8 +192,8 @@ class Trace {
     const auto centres = centres_of(sys);
     double z_top = 0;
     for (const auto& x : centres) z_top = std::max(z_top, x.z());
-    const auto r = packing_in_box(centres, sys.grain().volume, c_.domain_m, c_.omega_m, static_cast<unsigned>(c_.seed),
-                                  c_.lateral == Lateral::periodic);
+    const auto r = packing_in_box(centres, sys.grain().volume, c_.scene.domain_m, c_.measurement.omega_m, static_cast<unsigned>(c_.scene.seed),
+                                  c_.scene.lateral == Lateral::periodic);
     char line[256];
     std::snprintf(line, sizeof line, "%.6f %lld %d %.6g %.6f %.6f %d %.6g\n", sys.stats().time, (long long)sys.stats().steps,
                   sys.n_awake(), sys.kinetic_energy(), r.g, r.g_se, r.n_cells, z_top);
@@ -213,27 +213,27 @@ std::vector<Eigen::Vector3d> centres_of(const System& sys) {
   return c;
 }
 
-double stop_height(const Case& c) { return c.omega_m[5] + c.stop_margin_d * c.d_env_m; }
+double stop_height(const Case& c) { return c.measurement.omega_m[5] + c.stopping.stop_margin_d * c.grain.d_env_m; }
 
 // Nothing is still falling in (a slower grain could not wake a sleeper it hits); what goes on
 // above is creep.
 bool region_settled(const System& sys, double z_stop) {
-  const double v2 = sys.config().wake_speed_m_s * sys.config().wake_speed_m_s;
+  const double v2 = sys.config().stopping.wake_speed_m_s * sys.config().stopping.wake_speed_m_s;
   for (const Body& b : sys.bodies())
     if (!b.asleep && (b.x.z() < z_stop || b.v.squaredNorm() > v2)) return false;
   return true;
 }
 
 GrainTemplate make_template(const Case& c) {
-  const double d = c.d_env_m;
-  if (c.shape == Shape::dendrite) {
-    const double theta = c.theta_deg * std::numbers::pi / 180;
-    return make_dendrite(theta, d, c.n_spheres, c.sphere_inset_volume ? matched_dendrite_inset(theta, c.n_spheres) : c.sphere_inset);
+  const double d = c.grain.d_env_m;
+  if (c.grain.shape == Shape::dendrite) {
+    const double theta = c.grain.theta_deg * std::numbers::pi / 180;
+    return make_dendrite(theta, d, c.grain.n_spheres, c.grain.sphere_inset_volume ? matched_dendrite_inset(theta, c.grain.n_spheres) : c.grain.sphere_inset);
   }
-  if (c.shape == Shape::globular) return make_globular(c.xi, d);
-  if (c.shape == Shape::sphere) return make_sphere(d);
-  if (c.shape == Shape::spheroid) return make_spheroid(c.aspect, d, c.n_spheres);
-  return make_from_file(c.sphere_file, d);
+  if (c.grain.shape == Shape::globular) return make_globular(c.grain.xi, d);
+  if (c.grain.shape == Shape::sphere) return make_sphere(d);
+  if (c.grain.shape == Shape::spheroid) return make_spheroid(c.grain.aspect, d, c.grain.n_spheres);
+  return make_from_file(c.grain.sphere_file, d);
 }
 
 namespace {
@@ -287,18 +287,18 @@ RunResult finished_result(const Case& c, const std::string& result_path, bool qu
 // The equilibrium check on every grain in scope (stop_scope = omega: those below z_stop); wakes
 // any that is not balanced. Returns how many were not.
 int wake_unbalanced(System& sys, const Case& c, double z_stop, bool quiet) {
-  const int n = c.n_grains;
-  const bool region_scope = c.stop_scope == StopScope::omega;
+  const int n = c.scene.n_grains;
+  const bool region_scope = c.stopping.stop_scope == StopScope::omega;
   const auto F = sys.unbalanced_forces();
   int woken = 0, woken_all = 0;
   std::vector<std::uint8_t> wake(n, 0);
   for (int g = 0; g < n; ++g)
-    if ((!region_scope || sys.bodies()[g].x.z() < z_stop) && F[g].norm() > 2.0 * c.sleep_force_fraction * sys.buoyant_weight()) {
+    if ((!region_scope || sys.bodies()[g].x.z() < z_stop) && F[g].norm() > 2.0 * c.stopping.sleep_force_fraction * sys.buoyant_weight()) {
       wake[g] = 1;
       ++woken;
       // With friction a grain's load depends on how its neighbours came to rest: they settle
       // again together, else each pass rebalances one grain against frozen neighbours.
-      if (c.friction > 0)
+      if (c.contact.friction > 0)
         for (int b : sys.neighbours(g)) wake[b] = 1;
     }
   for (int g = 0; g < n; ++g)
@@ -323,10 +323,10 @@ void print_progress(const System& sys, double elapsed_s, double t_start) {
 // Steps the system to rest (its status then "equilibrium" or "omega_equilibrium") or to the time
 // limit ("time_limit"), with traces, checkpoints and progress lines on the way.
 std::string settle(System& sys, const Case& c, Trace& trace, Clock::time_point t0, double wall_before, bool quiet) {
-  const std::string ckpt = c.output_prefix + ".ckpt";
+  const std::string ckpt = c.measurement.output_prefix + ".ckpt";
   auto last_ckpt = Clock::now(), last_progress = Clock::now();
   const double t_start = sys.stats().time;  // simulated time at this process's start (resumed runs)
-  const bool region_scope = c.stop_scope == StopScope::omega;
+  const bool region_scope = c.stopping.stop_scope == StopScope::omega;
   const double z_stop = stop_height(c);
   auto scope_at_rest = [&] { return region_scope ? region_settled(sys, z_stop) : sys.at_rest(); };
   // Without sleeping a failed check wakes no one, and the kinetic energy that passed it stays low:
@@ -338,18 +338,18 @@ std::string settle(System& sys, const Case& c, Trace& trace, Clock::time_point t
     const bool sync = sys.synchronous();
     if (sync && sys.stats().steps >= next_check_step && scope_at_rest()) {
       if (wake_unbalanced(sys, c, z_stop, quiet) == 0) return region_scope ? "omega_equilibrium" : "equilibrium";
-      if (!c.sleep) next_check_step = sys.stats().steps + c.sleep_steps;
+      if (!c.stopping.sleep) next_check_step = sys.stats().steps + c.stopping.sleep_steps;
     }
-    if (sync && sys.stats().time >= c.max_time_s) return "time_limit";
+    if (sync && sys.stats().time >= c.stopping.max_time_s) return "time_limit";
     sys.step();
     if (!sys.synchronous()) continue;
     trace.maybe_write(sys);
-    if (seconds_since(last_ckpt) > c.checkpoint_wall_s) {
+    if (seconds_since(last_ckpt) > c.measurement.checkpoint_wall_s) {
       sys.set_wall_time(wall_before + seconds_since(t0));
       sys.save(ckpt);
       last_ckpt = Clock::now();
     }
-    if (!quiet && seconds_since(last_progress) > c.progress_wall_s) {
+    if (!quiet && seconds_since(last_progress) > c.measurement.progress_wall_s) {
       print_progress(sys, seconds_since(t0), t_start);
       last_progress = Clock::now();
     }
@@ -369,17 +369,17 @@ void measure_run(System& sys, const Case& c, RunResult& r) {
   const auto centres = centres_of(sys);
   double zmax = 0;
   for (const auto& x : centres) zmax = std::max(zmax, x.z());
-  const bool periodic = c.lateral == Lateral::periodic;
-  r.region = packing_in_box(centres, t.volume, c.domain_m, c.omega_m, static_cast<unsigned>(c.seed), periodic);
+  const bool periodic = c.scene.lateral == Lateral::periodic;
+  r.region = packing_in_box(centres, t.volume, c.scene.domain_m, c.measurement.omega_m, static_cast<unsigned>(c.scene.seed), periodic);
   // The profile keeps 3 d from side walls; periodic, it spans the whole width.
-  if (c.profile)
-    r.profile = packing_profile(centres, t.volume, c.domain_m, periodic ? 0.0 : 3 * c.d_env_m, c.d_env_m, zmax + c.d_env_m, periodic);
+  if (c.measurement.profile)
+    r.profile = packing_profile(centres, t.volume, c.scene.domain_m, periodic ? 0.0 : 3 * c.grain.d_env_m, c.grain.d_env_m, zmax + c.grain.d_env_m, periodic);
   r.chi = t.chi, r.psi = t.psi, r.d_env = t.d_env, r.v_env = t.volume;
   r.n_spheres = static_cast<int>(t.spheres.size());
   r.sphere_inset = t.sphere_inset;
   const Stats& st = sys.stats();
   r.steps = st.steps, r.sim_time = st.time, r.dt = sys.dt(), r.max_overlap_frac = st.max_overlap_frac;
-  r.max_unbalanced = fmax, r.mean_unbalanced = fsum / c.n_grains;
+  r.max_unbalanced = fmax, r.mean_unbalanced = fsum / c.scene.n_grains;
   r.wakeups = st.wakeups, r.list_builds = st.list_builds, r.flights = st.flights, r.flights_cut_short = st.flights_cut_short;
   r.far_pairs_found_touching = st.far_pairs_found_touching, r.threaded_steps = st.threaded_steps, r.contact_evals = st.contact_evals;
   r.bed_height = zmax;
@@ -390,8 +390,8 @@ void measure_run(System& sys, const Case& c, RunResult& r) {
 }  // namespace
 
 RunResult run_case(const Case& c, bool quiet) {
-  const std::string result_path = c.output_prefix + ".result.json";
-  const std::string ckpt = c.output_prefix + ".ckpt";
+  const std::string result_path = c.measurement.output_prefix + ".result.json";
+  const std::string ckpt = c.measurement.output_prefix + ".ckpt";
   if (std::filesystem::exists(result_path)) return finished_result(c, result_path, quiet);
   RunResult r;
   const auto t0 = Clock::now();
@@ -408,16 +408,16 @@ RunResult run_case(const Case& c, bool quiet) {
   r.status = settle(sys, c, trace, t0, wall_before, quiet);
   measure_run(sys, c, r);
   r.wall_time = wall_before + seconds_since(t0);
-  if (c.vtk) write_vtk(sys, c.output_prefix);
+  if (c.measurement.vtk) write_vtk(sys, c.measurement.output_prefix);
   // The final state, for measuring other regions later (gp_dem measure CASE PREFIX.final.ckpt).
   sys.set_wall_time(r.wall_time);
-  sys.save(c.output_prefix + ".final.ckpt");
+  sys.save(c.measurement.output_prefix + ".final.ckpt");
   if (r.region.n_cells == 0) {
     std::filesystem::remove(ckpt);
-    throw std::runtime_error(c.output_prefix + ": Omega (z " + std::to_string(c.omega_m[4]) + " to " + std::to_string(c.omega_m[5]) +
+    throw std::runtime_error(c.measurement.output_prefix + ": Omega (z " + std::to_string(c.measurement.omega_m[4]) + " to " + std::to_string(c.measurement.omega_m[5]) +
                              " m) holds no grain centre at the end of the run (highest centre z = " + std::to_string(r.bed_height) +
                              " m): nothing measured, no result written; move omega or add grains (final state in " +
-                             c.output_prefix + ".final.ckpt)");
+                             c.measurement.output_prefix + ".final.ckpt)");
   }
   write_result(c, r, result_path);
   std::filesystem::remove(ckpt);

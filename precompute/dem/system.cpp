@@ -20,7 +20,7 @@ constexpr double kPi = std::numbers::pi;
 }  // namespace
 
 System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tmpl)) {
-  mass_ = case_.density_kg_m3 * tmpl_.volume;
+  mass_ = case_.grain.density_kg_m3 * tmpl_.volume;
   inertia_ = mass_ * tmpl_.inertia_per_mass;
   // Spheres, globular and dendritic envelopes have cubic symmetry: one moment of inertia, so
   // omega = L / I in any frame and the world inertia needs no rotation. A grain that is one
@@ -33,63 +33,63 @@ System::System(const Case& c, GrainTemplate tmpl) : case_(c), tmpl_(std::move(tm
   // Density scaling: every inertia the forces accelerate, not the forces (weight and buoyancy
   // stay in fluid_.liquid.buoyant_weight, the drag and the impact Stokes number of the wet
   // restitution stay on the physical grain).
-  mass_ *= case_.inertia_scale;
-  inertia_ *= case_.inertia_scale;
+  mass_ *= case_.integration.inertia_scale;
+  inertia_ *= case_.integration.inertia_scale;
   poses_.configure(tmpl_, inertia_, isotropic_, point_grain_);
-  fluid_.liquid.translational_mass *= case_.inertia_scale;
+  fluid_.liquid.translational_mass *= case_.integration.inertia_scale;
   m_trans_ = fluid_.liquid.translational_mass;  // = mass_ without a liquid
   // A contact at lever arm R sees the mass 1 / (1/m + R^2/I): a tip contact of a dendrite sees
   // a fraction of the grain mass, so the step is set by it.
   const double lever = tmpl_.bounding_radius;
   const double m_contact = 1.0 / (1.0 / m_trans_ + lever * lever / inertia_.minCoeff());
-  kn_ = case_.kn_n_m;
-  kw_ = case_.wall_stiffness_ratio * kn_;
+  kn_ = case_.contact.kn_n_m;
+  kw_ = case_.contact.wall_stiffness_ratio * kn_;
   using contact::contact_time;
   const double tc = std::min({contact_time(0.5 * m_contact, kn_), contact_time(m_contact, kw_),
                               contact_time(m_trans_, 10.0 * kn_)});
-  dt_ = case_.dt_s > 0 ? case_.dt_s : case_.dt_fraction * tc;
+  dt_ = case_.integration.dt_s > 0 ? case_.integration.dt_s : case_.integration.dt_fraction * tc;
   // The same bound as dt_fraction's: beyond half the shortest contact time the explicit step is
   // unstable, and a step longer than a contact makes grains pass through each other unseen.
-  if (case_.dt_s > 0.5 * tc)
-    throw std::runtime_error("dt_s = " + std::to_string(case_.dt_s) + " s exceeds half the shortest contact time (" +
+  if (case_.integration.dt_s > 0.5 * tc)
+    throw std::runtime_error("dt_s = " + std::to_string(case_.integration.dt_s) + " s exceeds half the shortest contact time (" +
                              std::to_string(tc) + " s): lower dt_s (at most " + std::to_string(0.5 * tc) +
                              " s) or use dt_fraction");
-  flight_.span_steps = case_.free_flight_steps;
-  implicit_ = case_.implicit_dashpot;
-  sleep_ = {case_.sleep, case_.sleep_speed_m_s, case_.sleep_force_fraction, case_.sleep_steps};
-  if (fluid_.liquid.on) fluid_.drag = DragModel{case_.drag_law, case_.hindered, fluid_.liquid.rho_f, fluid_.liquid.mu, fluid_.liquid.d};
-  fluid_.hindered = fluid_.liquid.on && case_.hindered;
-  fluid_.drag_time_s = case_.drag_time_s;
+  flight_.span_steps = case_.integration.free_flight_steps;
+  implicit_ = case_.contact.implicit_dashpot;
+  sleep_ = {case_.stopping.sleep, case_.stopping.sleep_speed_m_s, case_.stopping.sleep_force_fraction, case_.stopping.sleep_steps};
+  if (fluid_.liquid.on) fluid_.drag = DragModel{case_.liquid.drag_law, case_.liquid.hindered, fluid_.liquid.rho_f, fluid_.liquid.mu, fluid_.liquid.d};
+  fluid_.hindered = fluid_.liquid.on && case_.liquid.hindered;
+  fluid_.drag_time_s = case_.integration.drag_time_s;
   fluid_.dry_mass = mass_;
   fluid_.mean_inertia = inertia_.mean();
   fluid_.grain_volume = tmpl_.volume;
-  fluid_.floor_area = case_.domain_m[0] * case_.domain_m[1];
-  fluid_.slab_height = case_.slab_height_d * case_.d_env_m;
+  fluid_.floor_area = case_.scene.domain_m[0] * case_.scene.domain_m[1];
+  fluid_.slab_height = case_.liquid.slab_height_d * case_.grain.d_env_m;
   set_contact_laws();
-  memory_ = case_.friction > 0 || case_.wall_friction > 0 || grain_contact_.damping.wet;
-  if (memory_ && (static_cast<std::uint64_t>(case_.n_grains) >= kWallBase || tmpl_.spheres.size() >= (1u << 12)))
+  memory_ = case_.contact.friction > 0 || case_.contact.wall_friction > 0 || grain_contact_.damping.wet;
+  if (memory_ && (static_cast<std::uint64_t>(case_.scene.n_grains) >= kWallBase || tmpl_.spheres.size() >= (1u << 12)))
     throw std::runtime_error("friction or lubrication: at most " + std::to_string(kWallBase - 1) +
                              " grains of 4095 contact spheres each (contact keys)");
-  const double skin = case_.list_skin * tmpl_.max_sphere_radius;  // lists live while no grain moves skin/2
+  const double skin = case_.integration.list_skin * tmpl_.max_sphere_radius;  // lists live while no grain moves skin/2
   double rotation_reach = 0;
   for (const auto& sp : tmpl_.spheres) rotation_reach = std::max(rotation_reach, sp.pos.norm());
   lists_.configure(skin, rotation_reach);
-  boundary_ = Boundary(case_.lateral == Lateral::periodic, case_.domain_m, 2.0 * tmpl_.bounding_radius + skin);
+  boundary_ = Boundary(case_.scene.lateral == Lateral::periodic, case_.scene.domain_m, 2.0 * tmpl_.bounding_radius + skin);
 }
 
 // The contact laws between grains and on walls (contact/): the same damping, each its own
 // stiffness and friction. Each contact's dashpot is set from the mass that contact moves, so e
 // holds at every contact.
 void System::set_contact_laws() {
-  contact::ContactDamping damping(case_.restitution);
-  if (fluid_.liquid.on && case_.lubrication == Lubrication::legendre) {
+  contact::ContactDamping damping(case_.contact.restitution);
+  if (fluid_.liquid.on && case_.liquid.lubrication == Lubrication::legendre) {
     damping.wet = true;
     damping.rho_s = fluid_.liquid.rho_s, damping.rho_f = fluid_.liquid.rho_f, damping.added_mass_coefficient = fluid_.liquid.added_mass_coefficient;
     damping.d = fluid_.liquid.d, damping.mu = fluid_.liquid.mu;
   }
-  const contact::RollingResistance rolling{case_.rolling_friction, dt_, inertia_.minCoeff()};
-  grain_contact_ = {kn_, case_.tangential_stiffness_ratio * kn_, case_.friction, case_.dashpot_tension, dt_, damping, rolling};
-  wall_contact_ = {kw_, case_.tangential_stiffness_ratio * kw_, case_.wall_friction, case_.dashpot_tension, dt_, damping, rolling};
+  const contact::RollingResistance rolling{case_.contact.rolling_friction, dt_, inertia_.minCoeff()};
+  grain_contact_ = {kn_, case_.contact.tangential_stiffness_ratio * kn_, case_.contact.friction, case_.contact.dashpot_tension, dt_, damping, rolling};
+  wall_contact_ = {kw_, case_.contact.tangential_stiffness_ratio * kw_, case_.contact.wall_friction, case_.contact.dashpot_tension, dt_, damping, rolling};
 }
 
 void System::sphere_positions(std::size_t g, std::vector<Vector3d>& out) const { poses_.sphere_positions(bodies_[g], out); }
@@ -113,10 +113,10 @@ double System::kinetic_energy() const {
 }
 
 bool System::at_rest() const {
-  if (case_.sleep) return n_awake() == 0;
+  if (case_.stopping.sleep) return n_awake() == 0;
   // Without sleeping: mean kinetic energy per grain below 1e-9 m g d.
   const double ke = step_ke_ >= 0 ? step_ke_ : kinetic_energy();  // the step's sum: no second pass per step
-  return ke / bodies_.size() < 1e-9 * mass_ * case_.gravity_m_s2 * case_.d_env_m && stats_.steps > 100;
+  return ke / bodies_.size() < 1e-9 * mass_ * case_.integration.gravity_m_s2 * case_.grain.d_env_m && stats_.steps > 100;
 }
 
 std::vector<Vector3d> System::unbalanced_forces(std::vector<Vector3d>* torques, bool each_pair_once) {

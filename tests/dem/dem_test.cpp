@@ -34,10 +34,10 @@ struct Collision {
 };
 Collision collide_at(double e_set, double dt_fraction, bool tension = true) {
   Case c = free_space(2);
-  c.restitution = e_set;
-  c.dashpot_tension = tension;
-  c.dt_fraction = dt_fraction;
-  System s(c, make_sphere(c.d_env_m));
+  c.contact.restitution = e_set;
+  c.contact.dashpot_tension = tension;
+  c.integration.dt_fraction = dt_fraction;
+  System s(c, make_sphere(c.grain.d_env_m));
   s.initialise();
   auto& b = s.bodies();
   const double v0 = 0.05;
@@ -49,7 +49,7 @@ Collision collide_at(double e_set, double dt_fraction, bool tension = true) {
   const int steps = static_cast<int>(3000 * 0.05 / dt_fraction);
   for (int k = 0; k < steps; ++k) {
     s.step();
-    touching += (b[1].x - b[0].x).norm() < c.d_env_m;
+    touching += (b[1].x - b[0].x).norm() < c.grain.d_env_m;
   }
   return {(b[1].v.x() - b[0].v.x()) / (2 * v0), touching * s.dt(), s.dt(), s.mass()};
 }
@@ -75,7 +75,7 @@ TEST(ContactLawTest, RestitutionConvergesWithTheStepAndTheContactLastsHalfAPerio
     const Collision coarse = collide_at(e, 0.05), fine = collide_at(e, 0.01);
     EXPECT_LT(std::abs(fine.e - e), 0.3 * std::abs(coarse.e - e) + 1e-4) << e;
     EXPECT_NEAR(fine.e, e, 0.005) << e;
-    const double kn = Case{}.kn_n_m, m_eff = 0.5 * fine.mass, le = std::log(e);
+    const double kn = Case{}.contact.kn_n_m, m_eff = 0.5 * fine.mass, le = std::log(e);
     const double zeta = -le / std::sqrt(le * le + kPi * kPi);
     const double t_c = kPi / (std::sqrt(kn / m_eff) * std::sqrt(1 - zeta * zeta));
     EXPECT_NEAR(fine.duration_s, t_c, 2 * fine.dt_s) << e;
@@ -84,14 +84,14 @@ TEST(ContactLawTest, RestitutionConvergesWithTheStepAndTheContactLastsHalfAPerio
 
 TEST(StaticsTest, SphereRestsAtTheSpringHeight) {
   Case c = free_space(1);
-  c.gravity_m_s2 = 9.81;
-  c.drag_time_s = 0.02;
-  c.domain_m = {0.05, 0.05, 0.05};
-  System s(c, make_sphere(c.d_env_m));
+  c.integration.gravity_m_s2 = 9.81;
+  c.integration.drag_time_s = 0.02;
+  c.scene.domain_m = {0.05, 0.05, 0.05};
+  System s(c, make_sphere(c.grain.d_env_m));
   s.initialise();
   s.bodies()[0].x = Vector3d(0.025, 0.025, 0.0040);
   for (int k = 0; k < 60000; ++k) s.step();
-  const double R = 0.5 * c.d_env_m, delta = s.mass() * c.gravity_m_s2 / (c.wall_stiffness_ratio * c.kn_n_m);
+  const double R = 0.5 * c.grain.d_env_m, delta = s.mass() * c.integration.gravity_m_s2 / (c.contact.wall_stiffness_ratio * c.contact.kn_n_m);
   EXPECT_NEAR(s.bodies()[0].x.z(), R - delta, 1e-3 * delta);
 }
 
@@ -215,10 +215,10 @@ TEST(ContactGeometryTest, ContactVolumeIsTheSameOnAnyNumberOfThreads) {
 TEST(ConservationTest, MomentumWithoutWallsAndGravity) {
   for (const char* shape : {"sphere", "dendrite"}) {
     Case c = free_space(40);
-    c.shape = test::named<Shape>(shape);
-    c.n_spheres = 60;
-    c.domain_m = {0.06, 0.06, 0.06};
-    c.restitution = 0.3;
+    c.grain.shape = test::named<Shape>(shape);
+    c.grain.n_spheres = 60;
+    c.scene.domain_m = {0.06, 0.06, 0.06};
+    c.contact.restitution = 0.3;
     System s(c, make_template(c));
     s.initialise();
     std::mt19937 rng(4);
@@ -255,7 +255,7 @@ TEST(SetupTest, RandomSequentialAdditionLeavesNoOverlap) {
 
 TEST(SetupTest, OrientationsAreUniform) {
   Case c = free_space(3000);
-  c.domain_m = {0.5, 0.5, 0.5};
+  c.scene.domain_m = {0.5, 0.5, 0.5};
   System s(c, make_sphere(0.007));
   s.initialise();
   // Each body axis must be uniform on the sphere: <e> = 0 and <e_z^2> = 1/3 (sigma = 1/sqrt(45 N)).
@@ -300,7 +300,7 @@ TEST(RestartTest, ResumedRunEqualsUninterruptedRun) {
   std::uintmax_t frictionless_size = 0;
   for (const double mu : {0.0, 0.5}) {
     Case c = small_dendrite_case();
-    c.friction = mu;
+    c.contact.friction = mu;
     System a(c, make_template(c));
     a.initialise();
     for (int k = 0; k < 8000; ++k) a.step();  // grains in contact by then
@@ -322,7 +322,7 @@ TEST(RestartTest, ResumedRunEqualsUninterruptedRun) {
     for (std::size_t g = 0; g < a.bodies().size(); ++g) EXPECT_EQ(a.bodies()[g].L, b.bodies()[g].L) << "mu " << mu;
     // A checkpoint of another case is refused.
     Case other = c;
-    other.seed = 2;
+    other.scene.seed = 2;
     other.echo.push_back({"seed", "2"});
     System d(other, make_template(other));
     EXPECT_THROW(d.load(ck), std::runtime_error);
@@ -350,7 +350,7 @@ TEST(ActiveSpheresTest, PlacingTestedSpheresFromThePosesChangesNothing) {
 // trajectories bit for bit, the same touching pairs, fewer grain-level builds with the thicker skin.
 void expect_skin_changes_nothing(Case c, int steps) {
   Case wide = c;
-  wide.list_skin = 2;
+  wide.integration.list_skin = 2;
   System a(c, make_template(c)), b(wide, make_template(wide));
   a.initialise();
   b.initialise();
@@ -373,10 +373,10 @@ TEST(ActiveSpheresTest, ListSkinChangesNothingButTheRebuilds) { expect_skin_chan
 // (many pair rebuilds between grain-level builds) and a thick one give the same bed, bit for bit.
 TEST(ActiveSpheresTest, PairListRebuildsChangeNothingInAFrictionalPeriodicBed) {
   Case c = small_dendrite_case();
-  c.friction = 0.3;
-  c.wall_friction = 0.3;
-  c.lateral = Lateral::periodic;
-  c.list_skin = 0.25;
+  c.contact.friction = 0.3;
+  c.contact.wall_friction = 0.3;
+  c.scene.lateral = Lateral::periodic;
+  c.integration.list_skin = 0.25;
   expect_skin_changes_nothing(c, 9000);
 }
 
@@ -385,18 +385,18 @@ TEST(ActiveSpheresTest, PairListRebuildsChangeNothingInAFrictionalPeriodicBed) {
 // every pair must give the same forces and torques to rounding, in a frictional periodic bed.
 TEST(ActiveSpheresTest, EachPairOnceEqualsBothSides) {
   Case c = small_dendrite_case();
-  c.friction = 0.3;
-  c.wall_friction = 0.3;
-  c.rolling_friction = 0.05;
-  c.lateral = Lateral::periodic;
-  c.sleep = false;
+  c.contact.friction = 0.3;
+  c.contact.wall_friction = 0.3;
+  c.contact.rolling_friction = 0.05;
+  c.scene.lateral = Lateral::periodic;
+  c.stopping.sleep = false;
   System s(c, make_template(c));
   s.initialise();
   for (int k = 0; k < 9000; ++k) s.step();
   std::vector<Vector3d> T_once, T_both;
   const auto F_once = s.unbalanced_forces(&T_once, true);
   const auto F_both = s.unbalanced_forces(&T_both, false);
-  const double W = s.buoyant_weight(), d = c.d_env_m;
+  const double W = s.buoyant_weight(), d = c.grain.d_env_m;
   int loaded = 0;
   for (std::size_t g = 0; g < F_once.size(); ++g) {
     EXPECT_LT((F_once[g] - F_both[g]).norm(), 1e-9 * W) << "grain " << g;
@@ -441,13 +441,13 @@ TEST(StopScopeTest, RegionSettledOnlyWhenNothingFallsIn) {
 // the result), measured in the lowest zmax_m of its middle.
 Case quick_column(int n, double height_m, double zmax_m) {
   Case c;
-  c.shape = Shape::sphere;
-  c.n_grains = n;
-  c.domain_m = {0.035, 0.035, height_m};
-  c.drag_time_s = 0.01;
-  c.omega_m = {0.007, 0.028, 0.007, 0.028, 0.0, zmax_m};
-  c.vtk = false;
-  c.profile = false;
+  c.grain.shape = Shape::sphere;
+  c.scene.n_grains = n;
+  c.scene.domain_m = {0.035, 0.035, height_m};
+  c.integration.drag_time_s = 0.01;
+  c.measurement.omega_m = {0.007, 0.028, 0.007, 0.028, 0.0, zmax_m};
+  c.measurement.vtk = false;
+  c.measurement.profile = false;
   return c;
 }
 
@@ -459,10 +459,10 @@ TEST(StopScopeTest, OmegaScopeMeasuresLikeTheFullRun) {
   std::filesystem::create_directories(dir);
   Case c = quick_column(60, 0.4, 0.012);
   Case all = c, omega = c;
-  all.output_prefix = (dir / "all").string();
-  omega.output_prefix = (dir / "omega").string();
-  omega.stop_scope = StopScope::omega;
-  omega.stop_margin_d = 1;
+  all.measurement.output_prefix = (dir / "all").string();
+  omega.measurement.output_prefix = (dir / "omega").string();
+  omega.stopping.stop_scope = StopScope::omega;
+  omega.stopping.stop_margin_d = 1;
   const RunResult ra = run_case(all, true), ro = run_case(omega, true);
   EXPECT_EQ(ra.status, "equilibrium");
   EXPECT_EQ(ro.status, "omega_equilibrium");
@@ -479,18 +479,18 @@ TEST(ResultTest, ChangedCaseAndEmptyOmegaAreErrors) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   Case c = quick_column(20, 0.2, 0.01);
-  c.output_prefix = (dir / "r").string();
+  c.measurement.output_prefix = (dir / "r").string();
   c.echo = {{"shape", "sphere"}, {"n_grains", "20"}};
   const RunResult first = run_case(c, true);
   EXPECT_GT(first.region.n_cells, 0);
   EXPECT_NEAR(run_case(c, true).region.g, first.region.g, 1e-9);  // the same case: read back (10 digits)
   Case changed = c;
-  changed.seed = 2;
+  changed.scene.seed = 2;
   changed.echo = {{"shape", "sphere"}, {"n_grains", "20"}, {"seed", "2"}};
   EXPECT_THROW(run_case(changed, true), std::runtime_error);
   Case empty = c;
-  empty.output_prefix = (dir / "empty").string();
-  empty.omega_m = {0.007, 0.028, 0.007, 0.028, 0.1, 0.15};  // far above a 20-grain bed
+  empty.measurement.output_prefix = (dir / "empty").string();
+  empty.measurement.omega_m = {0.007, 0.028, 0.007, 0.028, 0.1, 0.15};  // far above a 20-grain bed
   try {
     run_case(empty, true);
     ADD_FAILURE() << "an empty Omega gave a result";
@@ -506,7 +506,7 @@ TEST(ResultTest, ChangedCaseAndEmptyOmegaAreErrors) {
 TEST(SetupTest, StepAndFillErrorsNameTheirKey) {
   auto error_of = [](const Case& c) {
     try {
-      System s(c, make_sphere(c.d_env_m));
+      System s(c, make_sphere(c.grain.d_env_m));
       s.initialise();
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
@@ -514,17 +514,17 @@ TEST(SetupTest, StepAndFillErrorsNameTheirKey) {
     return std::string();
   };
   Case c = quick_column(20, 0.2, 0.01);
-  c.dt_s = 1;
+  c.integration.dt_s = 1;
   EXPECT_NE(error_of(c).find("dt_s = 1"), std::string::npos) << error_of(c);
-  c.dt_s = 0;
-  c.fill_height_m = 0.001;
+  c.integration.dt_s = 0;
+  c.scene.fill_height_m = 0.001;
   EXPECT_NE(error_of(c).find("fill_height_m"), std::string::npos) << error_of(c);
-  c.fill_height_m = 0;
+  c.scene.fill_height_m = 0;
   EXPECT_EQ(error_of(c), "");
   // Too many grains for the fill region: refused from the volumes at once, not after minutes of
   // failed placements.
-  c.n_grains = 5000;
-  c.fill_height_m = 0.05;
+  c.scene.n_grains = 5000;
+  c.scene.fill_height_m = 0.05;
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_NE(error_of(c).find("jams below 0.38"), std::string::npos) << error_of(c);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
@@ -609,13 +609,13 @@ TEST(CaseFileTest, HashIsOfTheResolvedCase) {
   const std::string liquid = a + "fluid = glycerol\n";
   const Case by_rule = parse_case(liquid + "kn_n_m = auto\nkn_impact_n_m = 4e5\n", "f");
   char value[64];
-  std::snprintf(value, sizeof value, "kn_n_m = %.17g\n", by_rule.kn_n_m);
+  std::snprintf(value, sizeof value, "kn_n_m = %.17g\n", by_rule.contact.kn_n_m);
   EXPECT_EQ(case_hash(parse_case(liquid + value, "g")), case_hash(by_rule));
 }
 
 TEST(BlowUpTest, HugeOverlapStopsWithADiagnostic) {
   Case c = free_space(2);
-  System s(c, make_sphere(c.d_env_m));
+  System s(c, make_sphere(c.grain.d_env_m));
   s.initialise();
   s.bodies()[0].x = Vector3d(0.025, 0.025, 0.025);
   s.bodies()[1].x = Vector3d(0.025 + 0.002, 0.025, 0.025);  // 70% overlap

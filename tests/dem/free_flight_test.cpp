@@ -30,12 +30,12 @@ struct FreeDendrite {
   }
   static Case scene(int flight_steps) {
     Case c = test::free_space(1);
-    c.shape = Shape::dendrite;
-    c.n_spheres = 20;
-    c.domain_m = {1.0, 1.0, 10.0};
-    c.gravity_m_s2 = 9.81;
-    c.drag_time_s = 0.005;  // terminal speed 5 cm/s: slow enough to fly at every boundary
-    c.free_flight_steps = flight_steps;
+    c.grain.shape = Shape::dendrite;
+    c.grain.n_spheres = 20;
+    c.scene.domain_m = {1.0, 1.0, 10.0};
+    c.integration.gravity_m_s2 = 9.81;
+    c.integration.drag_time_s = 0.005;  // terminal speed 5 cm/s: slow enough to fly at every boundary
+    c.integration.free_flight_steps = flight_steps;
     return c;
   }
 };
@@ -76,10 +76,10 @@ struct HeadOn {
 };
 HeadOn head_on(int flight_steps) {
   Case c = test::free_space(2);
-  c.restitution = 0.5;
-  c.free_flight_steps = flight_steps;
-  c.domain_m = {0.2, 0.05, 0.05};
-  System s(c, make_sphere(c.d_env_m));
+  c.contact.restitution = 0.5;
+  c.integration.free_flight_steps = flight_steps;
+  c.scene.domain_m = {0.2, 0.05, 0.05};
+  System s(c, make_sphere(c.grain.d_env_m));
   s.initialise();
   auto& b = s.bodies();
   b[0].x = Vector3d(0.1 - 0.02, 0.025, 0.025);
@@ -103,8 +103,8 @@ TEST(FreeFlightTest, GrainAboutToBeTouchedDoesNotFly) {
 // before it lands, and a run resumed from a checkpoint continues bit for bit.
 TEST(FreeFlightTest, SettlingBedFliesAndResumesBitForBit) {
   Case c = test::small_dendrite_case();
-  c.friction = 0.3;
-  c.free_flight_steps = 16;
+  c.contact.friction = 0.3;
+  c.integration.free_flight_steps = 16;
   System a(c, make_template(c));
   a.initialise();
   for (int k = 0; k < 8000; ++k) a.step();
@@ -125,7 +125,7 @@ TEST(FreeFlightTest, SettlingBedFliesAndResumesBitForBit) {
   std::filesystem::remove(ck);
   // The overlap stays that of the single-rate bed's order (flights do not collide).
   Case c1 = c;
-  c1.free_flight_steps = 1;
+  c1.integration.free_flight_steps = 1;
   System r(c1, make_template(c1));
   r.initialise();
   for (int k = 0; k < 11000; ++k) r.step();
@@ -136,8 +136,8 @@ TEST(FreeFlightTest, SettlingBedFliesAndResumesBitForBit) {
 // the trajectory is the same bit for bit as with every pair tested at every step.
 TEST(FreeFlightTest, SkippingFarPairsChangesNothing) {
   Case c = test::small_dendrite_case();
-  c.friction = 0.3;
-  c.free_flight_steps = 16;
+  c.contact.friction = 0.3;
+  c.integration.free_flight_steps = 16;
   System a(c, make_template(c)), b(c, make_template(c));
   a.initialise();
   b.initialise();

@@ -12,7 +12,7 @@ using Eigen::Vector3d;
 
 Case two_spheres(double mu) {
   Case c = test::free_space(2);
-  c.friction = mu;
+  c.contact.friction = mu;
   return c;
 }
 
@@ -28,9 +28,9 @@ Vector3d angular_momentum_about_origin(const System& s) {
 TEST(FrictionTest, SlidingImpactTransfersMuTimesTheNormalImpulse) {
   for (const double mu : {0.0, 0.1, 0.3}) {
     Case c = two_spheres(mu);
-    c.restitution = 0.5;
-    c.dashpot_tension = false;
-    System s(c, make_sphere(c.d_env_m));
+    c.contact.restitution = 0.5;
+    c.contact.dashpot_tension = false;
+    System s(c, make_sphere(c.grain.d_env_m));
     s.initialise();
     auto& b = s.bodies();
     b[0].x = Vector3d(0.025 - 0.0035, 0.025, 0.025);  // touching
@@ -51,8 +51,8 @@ TEST(FrictionTest, SlidingImpactTransfersMuTimesTheNormalImpulse) {
       jn += dp.dot(n);
       jt += dp - dp.dot(n) * n;
       const double dist = (b[1].x - b[0].x).norm();
-      touched |= dist < c.d_env_m - 1e-6;
-      apart = touched && dist > c.d_env_m;
+      touched |= dist < c.grain.d_env_m - 1e-6;
+      apart = touched && dist > c.grain.d_env_m;
     }
     ASSERT_TRUE(apart);
     ASSERT_LT(jn, -0.05 * s.mass());  // the normal impulse happened
@@ -73,7 +73,7 @@ double slip_ratio_rolling_off(double mu) {
   EXPECT_TRUE(scene.s.bodies()[0].asleep);
   scene.place(0.17, Vector3d::Zero());  // 10 degrees from the top
   auto& b = scene.s.bodies();
-  const double r = 0.5 * scene.c.d_env_m;
+  const double r = 0.5 * scene.c.grain.d_env_m;
   double ratio = -1;
   for (int k = 0; k < 200000; ++k) {
     scene.s.step();

@@ -20,16 +20,16 @@ using Eigen::Vector3d;
 // Returns the largest error against that over the first `periods` 1/w, relative to delta0.
 double floor_release_error(bool implicit, double dt_fraction, double periods) {
   Case c = test::free_space(1);
-  c.restitution = 0;
-  c.implicit_dashpot = implicit;
-  c.dt_fraction = dt_fraction;
-  System s(c, make_sphere(c.d_env_m));
+  c.contact.restitution = 0;
+  c.contact.implicit_dashpot = implicit;
+  c.integration.dt_fraction = dt_fraction;
+  System s(c, make_sphere(c.grain.d_env_m));
   s.initialise();
-  const double r = 0.5 * c.d_env_m, delta0 = 1e-3 * r;
+  const double r = 0.5 * c.grain.d_env_m, delta0 = 1e-3 * r;
   auto& b = s.bodies()[0];
   b.x = Vector3d(0.025, 0.025, r - delta0);
   b.v.setZero();
-  const double w = std::sqrt(c.wall_stiffness_ratio * c.kn_n_m / s.mass());
+  const double w = std::sqrt(c.contact.wall_stiffness_ratio * c.contact.kn_n_m / s.mass());
   double worst = 0;
   for (int k = 1; k * s.dt() * w < periods; ++k) {
     s.step();
@@ -53,10 +53,10 @@ TEST(ImplicitDashpotTest, ConvergesToTheCriticallyDampedContactAsTheExplicitStep
 TEST(ImplicitDashpotTest, GrainRestsWhereItsSpringsCarryItsWeight) {
   // A frictional dendrite dropped on the floor: at rest, its contacts carry its weight.
   Case c = test::small_dendrite_case();
-  c.n_grains = 1;
-  c.implicit_dashpot = true;
-  c.friction = c.wall_friction = 0.3;
-  c.sleep = false;
+  c.scene.n_grains = 1;
+  c.contact.implicit_dashpot = true;
+  c.contact.friction = c.contact.wall_friction = 0.3;
+  c.stopping.sleep = false;
   System s(c, make_template(c));
   s.initialise();
   auto& b = s.bodies()[0];
@@ -75,12 +75,12 @@ TEST(ImplicitDashpotTest, GrainRestsWhereItsSpringsCarryItsWeight) {
 // non-finite state or the overlap guard).
 double bed_unbalance(bool implicit) {
   Case c = test::small_dendrite_case();
-  c.friction = c.wall_friction = 0.3;
-  c.restitution = 0;
-  c.sleep = false;
-  c.dt_fraction = 0.3;
-  c.max_overlap_fraction = 0.95;
-  c.implicit_dashpot = implicit;
+  c.contact.friction = c.contact.wall_friction = 0.3;
+  c.contact.restitution = 0;
+  c.stopping.sleep = false;
+  c.integration.dt_fraction = 0.3;
+  c.integration.max_overlap_fraction = 0.95;
+  c.contact.implicit_dashpot = implicit;
   System s(c, make_template(c));
   s.initialise();
   try {

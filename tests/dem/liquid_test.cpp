@@ -27,12 +27,12 @@ constexpr double kPi = std::numbers::pi;
 // One free sphere of the experiments (5.92 mm, 1391 kg/m3) in a Table III fluid, far from walls.
 Case sphere_in(const std::string& fluid) {
   Case c = test::free_space(1);
-  c.d_env_m = 5.92e-3;
-  c.density_kg_m3 = 1391;
-  c.domain_m = {0.1, 0.1, 10.0};
-  c.gravity_m_s2 = 9.81;
-  c.fluid = test::named<Fluid>(fluid);
-  c.hindered = false;
+  c.grain.d_env_m = 5.92e-3;
+  c.grain.density_kg_m3 = 1391;
+  c.scene.domain_m = {0.1, 0.1, 10.0};
+  c.integration.gravity_m_s2 = 9.81;
+  c.liquid.fluid = test::named<Fluid>(fluid);
+  c.liquid.hindered = false;
   resolve_liquid(c);
   return c;
 }
@@ -42,12 +42,12 @@ TEST(LiquidTest, SingleGrainReachesTheLibrarysSettlingSpeed) {
   // the DEM's drag and the library's Eq. A1 are one definition.
   for (const char* fluid : {"glycerol", "glycerol_water"}) {
     Case c = sphere_in(fluid);
-    System s(c, make_sphere(c.d_env_m));
+    System s(c, make_sphere(c.grain.d_env_m));
     s.initialise();
     s.bodies()[0].x = Vector3d(0.05, 0.05, 9.0);
     s.bodies()[0].v.setZero();
-    const auto ref = grainpack::detail::settling_velocity(c.density_kg_m3, c.fluid_density_kg_m3, c.fluid_viscosity_pa_s,
-                                                          c.d_env_m, c.gravity_m_s2);
+    const auto ref = grainpack::detail::settling_velocity(c.grain.density_kg_m3, c.liquid.fluid_density_kg_m3, c.liquid.fluid_viscosity_pa_s,
+                                                          c.grain.d_env_m, c.integration.gravity_m_s2);
     const double tau = s.liquid().translational_mass * ref.v / s.liquid().buoyant_weight;  // relaxation time
     const int steps = static_cast<int>(30 * tau / s.dt()) + 10;
     for (int k = 0; k < steps; ++k) s.step();
@@ -61,35 +61,35 @@ TEST(LiquidTest, DragStepIsExactAtAnyRelaxationTime) {
   // rounding only.
   for (double ratio : {0.1, 10.0, 1000.0}) {
     Case c = sphere_in("glycerol");
-    c.drag_law = DragLaw::stokes;
-    const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.d_env_m, 3));
-    const double beta = 3 * kPi * c.fluid_viscosity_pa_s * c.d_env_m, tau = l.translational_mass / beta;
-    c.dt_s = ratio * tau;
-    c.kn_n_m = 1e-12;  // no contacts here: a soft spring keeps dt_s below half the contact time
-    System s(c, make_sphere(c.d_env_m));
+    c.liquid.drag_law = DragLaw::stokes;
+    const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.grain.d_env_m, 3));
+    const double beta = 3 * kPi * c.liquid.fluid_viscosity_pa_s * c.grain.d_env_m, tau = l.translational_mass / beta;
+    c.integration.dt_s = ratio * tau;
+    c.contact.kn_n_m = 1e-12;  // no contacts here: a soft spring keeps dt_s below half the contact time
+    System s(c, make_sphere(c.grain.d_env_m));
     s.initialise();
     s.bodies()[0].x = Vector3d(0.05, 0.05, 9.0);
     s.bodies()[0].v.setZero();
     const double vt = l.buoyant_weight / beta;
     for (int k = 1; k <= 5; ++k) {
       s.step();
-      EXPECT_NEAR(-s.bodies()[0].v.z(), vt * -std::expm1(-k * c.dt_s / tau), 1e-12 * vt) << "dt/tau " << ratio;
+      EXPECT_NEAR(-s.bodies()[0].v.z(), vt * -std::expm1(-k * c.integration.dt_s / tau), 1e-12 * vt) << "dt/tau " << ratio;
     }
   }
 }
 
 TEST(LiquidTest, GrainRestsOnTheFloorUnderItsBuoyantWeight) {
   Case c = sphere_in("glycerol");
-  c.domain_m = {0.05, 0.05, 0.05};
-  System s(c, make_sphere(c.d_env_m));
+  c.scene.domain_m = {0.05, 0.05, 0.05};
+  System s(c, make_sphere(c.grain.d_env_m));
   s.initialise();
-  s.bodies()[0].x = Vector3d(0.025, 0.025, 0.5 * c.d_env_m + 1e-4);
+  s.bodies()[0].x = Vector3d(0.025, 0.025, 0.5 * c.grain.d_env_m + 1e-4);
   for (int k = 0; k < 200000; ++k) s.step();
-  const double kw = c.wall_stiffness_ratio * c.kn_n_m;
-  const double w_buoyant = (c.density_kg_m3 - c.fluid_density_kg_m3) * kPi / 6 * std::pow(c.d_env_m, 3) * c.gravity_m_s2;
-  EXPECT_NEAR(0.5 * c.d_env_m - s.bodies()[0].x.z(), w_buoyant / kw, 1e-3 * w_buoyant / kw);
+  const double kw = c.contact.wall_stiffness_ratio * c.contact.kn_n_m;
+  const double w_buoyant = (c.grain.density_kg_m3 - c.liquid.fluid_density_kg_m3) * kPi / 6 * std::pow(c.grain.d_env_m, 3) * c.integration.gravity_m_s2;
+  EXPECT_NEAR(0.5 * c.grain.d_env_m - s.bodies()[0].x.z(), w_buoyant / kw, 1e-3 * w_buoyant / kw);
   // The dry weight would press it 1 / (1 - rho_f / rho_s) = 10.8 times deeper.
-  EXPECT_NEAR(s.mass() * c.gravity_m_s2 / s.buoyant_weight(), 1 / (1 - 1262.0 / 1391.0), 1e-9);
+  EXPECT_NEAR(s.mass() * c.integration.gravity_m_s2 / s.buoyant_weight(), 1 / (1 - 1262.0 / 1391.0), 1e-9);
 }
 
 // Density scaling (inertia_scale = s) multiplies what the forces accelerate, never the forces:
@@ -97,15 +97,15 @@ TEST(LiquidTest, GrainRestsOnTheFloorUnderItsBuoyantWeight) {
 // static overlap of a resting grain stay those of the physical grain.
 TEST(InertiaScaleTest, ScalesTheRelaxationTimeAndTheStepNotTheForces) {
   Case c = sphere_in("glycerol");
-  c.drag_law = DragLaw::stokes;  // linear: the exact drag step gives v(t) in closed form
-  const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.d_env_m, 3));
-  const double beta = 3 * kPi * c.fluid_viscosity_pa_s * c.d_env_m, tau = l.translational_mass / beta;
+  c.liquid.drag_law = DragLaw::stokes;  // linear: the exact drag step gives v(t) in closed form
+  const Liquid l = make_liquid(c, kPi / 6 * std::pow(c.grain.d_env_m, 3));
+  const double beta = 3 * kPi * c.liquid.fluid_viscosity_pa_s * c.grain.d_env_m, tau = l.translational_mass / beta;
   const double vt = l.buoyant_weight / beta;
-  System ref(c, make_sphere(c.d_env_m));
+  System ref(c, make_sphere(c.grain.d_env_m));
   for (double scale : {10.0, 100.0}) {
     Case cs = c;
-    cs.inertia_scale = scale;
-    System s(cs, make_sphere(cs.d_env_m));
+    cs.integration.inertia_scale = scale;
+    System s(cs, make_sphere(cs.grain.d_env_m));
     EXPECT_NEAR(s.dt() / ref.dt(), std::sqrt(scale), 1e-12) << scale;
     EXPECT_NEAR(s.buoyant_weight() / ref.buoyant_weight(), 1.0, 1e-15) << scale;
     EXPECT_NEAR(s.mass() / ref.mass(), scale, 1e-12) << scale;
@@ -119,14 +119,14 @@ TEST(InertiaScaleTest, ScalesTheRelaxationTimeAndTheStepNotTheForces) {
   }
   // Resting on the floor: the buoyant weight's overlap, whatever the inertia.
   Case cf = sphere_in("glycerol");
-  cf.domain_m = {0.05, 0.05, 0.05};
-  cf.inertia_scale = 10;
-  System s(cf, make_sphere(cf.d_env_m));
+  cf.scene.domain_m = {0.05, 0.05, 0.05};
+  cf.integration.inertia_scale = 10;
+  System s(cf, make_sphere(cf.grain.d_env_m));
   s.initialise();
-  s.bodies()[0].x = Vector3d(0.025, 0.025, 0.5 * cf.d_env_m + 1e-4);
+  s.bodies()[0].x = Vector3d(0.025, 0.025, 0.5 * cf.grain.d_env_m + 1e-4);
   for (int k = 0; k < 100000; ++k) s.step();
-  const double kw = cf.wall_stiffness_ratio * cf.kn_n_m;
-  EXPECT_NEAR(0.5 * cf.d_env_m - s.bodies()[0].x.z(), s.buoyant_weight() / kw, 1e-3 * s.buoyant_weight() / kw);
+  const double kw = cf.contact.wall_stiffness_ratio * cf.contact.kn_n_m;
+  EXPECT_NEAR(0.5 * cf.grain.d_env_m - s.bodies()[0].x.z(), s.buoyant_weight() / kw, 1e-3 * s.buoyant_weight() / kw);
 }
 
 TEST(InertiaScaleTest, IsCheckedAndHashNeutralAtOne) {
@@ -146,19 +146,19 @@ TEST(InertiaScaleTest, IsCheckedAndHashNeutralAtOne) {
 // the impact Stokes number st; measured just after it leaves the floor.
 double rebound(double st, double e_dry) {
   Case c = sphere_in("water");
-  c.fluid = Fluid::custom;
-  c.fluid_density_kg_m3 = 1000;
+  c.liquid.fluid = Fluid::custom;
+  c.liquid.fluid_density_kg_m3 = 1000;
   const double v = 0.1, cm = 0.5;
-  c.fluid_viscosity_pa_s = (c.density_kg_m3 + cm * c.fluid_density_kg_m3) * c.d_env_m * v / (9 * st);
+  c.liquid.fluid_viscosity_pa_s = (c.grain.density_kg_m3 + cm * c.liquid.fluid_density_kg_m3) * c.grain.d_env_m * v / (9 * st);
   resolve_liquid(c);
-  c.gravity_m_s2 = 0;  // the impact alone
-  c.kn_n_m = 2e4;      // contact time << relaxation time: the drag takes < 0.1 % during contact at St >= 10
-  c.restitution = e_dry;
-  c.domain_m = {0.05, 0.05, 0.05};
-  System s(c, make_sphere(c.d_env_m));
+  c.integration.gravity_m_s2 = 0;  // the impact alone
+  c.contact.kn_n_m = 2e4;      // contact time << relaxation time: the drag takes < 0.1 % during contact at St >= 10
+  c.contact.restitution = e_dry;
+  c.scene.domain_m = {0.05, 0.05, 0.05};
+  System s(c, make_sphere(c.grain.d_env_m));
   s.initialise();
   auto& b = s.bodies()[0];
-  const double r = 0.5 * c.d_env_m;
+  const double r = 0.5 * c.grain.d_env_m;
   b.x = Vector3d(0.025, 0.025, r + 1e-6);
   b.v = Vector3d(0, 0, -v);
   bool touched = false;
@@ -188,14 +188,14 @@ double suspension_speed(double phi, bool hindered) {
   const double d = 1e-3, a = d * std::cbrt(kPi / (6 * phi));
   const int nx = 8, nz = 40;
   Case c = test::free_space(nx * nx * nz);
-  c.d_env_m = d;
-  c.density_kg_m3 = 1391;
-  c.gravity_m_s2 = 9.81;
-  c.fluid = Fluid::glycerol;
-  c.hindered = hindered;
-  c.slab_height_d = a / d;  // one layer per slab: the slabs see the mean fraction exactly
-  c.domain_m = {nx * a, nx * a, (nz + 20) * a};
-  c.kn_n_m = 1;
+  c.grain.d_env_m = d;
+  c.grain.density_kg_m3 = 1391;
+  c.integration.gravity_m_s2 = 9.81;
+  c.liquid.fluid = Fluid::glycerol;
+  c.liquid.hindered = hindered;
+  c.liquid.slab_height_d = a / d;  // one layer per slab: the slabs see the mean fraction exactly
+  c.scene.domain_m = {nx * a, nx * a, (nz + 20) * a};
+  c.contact.kn_n_m = 1;
   resolve_liquid(c);
   System s(c, make_sphere(d));
   s.initialise();
@@ -207,7 +207,7 @@ double suspension_speed(double phi, bool hindered) {
         s.bodies()[g].v.setZero();
         s.bodies()[g++].L.setZero();
       }
-  const double tau = s.liquid().translational_mass / (3 * kPi * c.fluid_viscosity_pa_s * d);
+  const double tau = s.liquid().translational_mass / (3 * kPi * c.liquid.fluid_viscosity_pa_s * d);
   const int steps = static_cast<int>(20 * tau / s.dt()) + 1;
   for (int k = 0; k < steps; ++k) s.step();
   double v = 0;
@@ -256,8 +256,8 @@ TEST(GroupsTest, CaseByGroupsEqualsCaseInPhysicalUnits) {
   std::snprintf(groups, sizeof groups, "stokes_number = %.17g\ndensity_ratio = %.17g\n", gp.stokes, gp.density_ratio);
   const Case grp =
       parse_case(std::string("shape = sphere\nn_grains = 10\ndomain_m = 0.1 0.1 0.1\nd_env_m = 5.92e-3\ndensity_kg_m3 = 1391\nfluid = groups\n") + groups, "g.case");
-  EXPECT_NEAR(grp.fluid_viscosity_pa_s / 1.180, 1.0, 1e-5);
-  EXPECT_NEAR(grp.fluid_density_kg_m3 / 1262, 1.0, 1e-5);
+  EXPECT_NEAR(grp.liquid.fluid_viscosity_pa_s / 1.180, 1.0, 1e-5);
+  EXPECT_NEAR(grp.liquid.fluid_density_kg_m3 / 1262, 1.0, 1e-5);
 }
 
 TEST(GroupsTest, FreeFallCaseByGroupsEqualsAirCase) {
@@ -271,8 +271,8 @@ TEST(GroupsTest, FreeFallCaseByGroupsEqualsAirCase) {
   char groups[160];
   std::snprintf(groups, sizeof groups, "stokes_number = %.17g\ndensity_ratio = %.17g\n", gp.stokes, gp.density_ratio);
   const Case grp = parse_case(grain + "fluid = groups\n" + groups, "g.case");
-  EXPECT_NEAR(grp.fluid_viscosity_pa_s / 0.018e-3, 1.0, 1e-9);
-  EXPECT_NEAR(grp.fluid_density_kg_m3 / 1.2, 1.0, 1e-9);
+  EXPECT_NEAR(grp.liquid.fluid_viscosity_pa_s / 0.018e-3, 1.0, 1e-9);
+  EXPECT_NEAR(grp.liquid.fluid_density_kg_m3 / 1.2, 1.0, 1e-9);
   EXPECT_NEAR(case_groups(grp).stokes / gp.stokes, 1.0, 1e-12);
 }
 
@@ -285,21 +285,21 @@ TEST(GroupsTest, AutoNumericsReproduceTheValidatedGlycerolCase) {
   const Case c = parse_case(grain + "fill_fraction = 0.12\nkn_n_m = auto\nkn_impact_n_m = 4e5\nsleep_speed_m_s = auto\n"
                                     "wake_speed_m_s = auto\nmax_time_s = auto\ntrace_every_s = auto\n", "a.case");
   const double w = (1484 - 1262) * std::numbers::pi / 6 * std::pow(7.7e-3, 3) * 9.81;
-  EXPECT_NEAR(c.kn_n_m, 5000 * w / 7.7e-3, 1e-9 * c.kn_n_m);
-  EXPECT_NEAR(c.fill_height_m, 500 * std::numbers::pi / 6 * std::pow(7.7e-3, 3) / (0.077 * 0.077 * 0.12), 1e-12);
-  EXPECT_GT(c.sleep_speed_m_s, 2e-5 / 1.3);
-  EXPECT_LT(c.sleep_speed_m_s, 2e-5 * 1.3);
-  EXPECT_GT(c.wake_speed_m_s, 1e-4 / 1.3);
-  EXPECT_LT(c.wake_speed_m_s, 1e-4 * 1.3);
+  EXPECT_NEAR(c.contact.kn_n_m, 5000 * w / 7.7e-3, 1e-9 * c.contact.kn_n_m);
+  EXPECT_NEAR(c.scene.fill_height_m, 500 * std::numbers::pi / 6 * std::pow(7.7e-3, 3) / (0.077 * 0.077 * 0.12), 1e-12);
+  EXPECT_GT(c.stopping.sleep_speed_m_s, 2e-5 / 1.3);
+  EXPECT_LT(c.stopping.sleep_speed_m_s, 2e-5 * 1.3);
+  EXPECT_GT(c.stopping.wake_speed_m_s, 1e-4 / 1.3);
+  EXPECT_LT(c.stopping.wake_speed_m_s, 1e-4 * 1.3);
   // The run ended at 60 s simulated: the limit must leave room, and not be a waste of 10x.
-  EXPECT_GT(c.max_time_s, 80);
-  EXPECT_LT(c.max_time_s, 300);
-  EXPECT_DOUBLE_EQ(c.trace_every_s, c.max_time_s / 100);
+  EXPECT_GT(c.stopping.max_time_s, 80);
+  EXPECT_LT(c.stopping.max_time_s, 300);
+  EXPECT_DOUBLE_EQ(c.measurement.trace_every_s, c.stopping.max_time_s / 100);
   // In air after a 0.5 m fall, the impact criterion sets kn: 4e5 N/m at 3.13 m/s.
   const Case air = parse_case("shape = dendrite\ntheta_deg = 45\nn_spheres = 60\nn_grains = 500\nd_env_m = 7.7e-3\n"
                               "density_kg_m3 = 1484\ndomain_m = 0.077 0.077 0.3\nfluid = air\nrelease = free_fall\n"
                               "release_drop_m = 0.5\nkn_n_m = auto\nkn_impact_n_m = 4e5\n", "b.case");
-  EXPECT_NEAR(air.kn_n_m, 4e5, 2e3);
+  EXPECT_NEAR(air.contact.kn_n_m, 4e5, 2e3);
   // What auto needs is named.
   auto error_of = [&](const std::string& text) {
     try {
@@ -342,20 +342,20 @@ namespace {
 struct SlidingSphere {
   Case c;
   System s;
-  explicit SlidingSphere(double mu, double mu_r = 0) : c(scene(mu, mu_r)), s(c, make_sphere(c.d_env_m)) {
+  explicit SlidingSphere(double mu, double mu_r = 0) : c(scene(mu, mu_r)), s(c, make_sphere(c.grain.d_env_m)) {
     s.initialise();
     auto& b = s.bodies()[0];
-    b.x = Vector3d(0.05, 0.5, 0.5 * c.d_env_m - 9.81 * s.mass() / (c.wall_stiffness_ratio * c.kn_n_m));  // at rest depth
+    b.x = Vector3d(0.05, 0.5, 0.5 * c.grain.d_env_m - 9.81 * s.mass() / (c.contact.wall_stiffness_ratio * c.contact.kn_n_m));  // at rest depth
     b.v.setZero();
     b.L.setZero();
   }
   static Case scene(double mu, double mu_r) {
     Case c = test::free_space(1);
-    c.gravity_m_s2 = 9.81;
-    c.domain_m = {2.0, 1.0, 0.05};
-    c.wall_friction = mu;
-    c.rolling_friction = mu_r;
-    c.kn_n_m = 2e4;
+    c.integration.gravity_m_s2 = 9.81;
+    c.scene.domain_m = {2.0, 1.0, 0.05};
+    c.contact.wall_friction = mu;
+    c.contact.rolling_friction = mu_r;
+    c.contact.kn_n_m = 2e4;
     return c;
   }
 };
@@ -368,7 +368,7 @@ TEST(WallFrictionTest, SlidingSphereRollsAtFiveSevenths) {
     SlidingSphere t(mu);
     auto& b = t.s.bodies()[0];
     b.v = Vector3d(v0, 0, 0);
-    const double r = 0.5 * t.c.d_env_m, t_slip = 2 * v0 / (7 * mu * 9.81);
+    const double r = 0.5 * t.c.grain.d_env_m, t_slip = 2 * v0 / (7 * mu * 9.81);
     double t_rolling = -1;
     for (int k = 0; k < 200000 && t.s.stats().time < 2 * t_slip; ++k) {
       t.s.step();
@@ -391,7 +391,7 @@ TEST(RollingResistanceTest, RollingSphereStopsWhereTheTorqueSays) {
   const double v0 = 0.05, mu_r = 0.05;
   SlidingSphere t(0.5, mu_r);
   auto& b = t.s.bodies()[0];
-  const double r = 0.5 * t.c.d_env_m, I = t.s.mass() * t.s.grain().inertia_per_mass.y();
+  const double r = 0.5 * t.c.grain.d_env_m, I = t.s.mass() * t.s.grain().inertia_per_mass.y();
   b.v = Vector3d(v0, 0, 0);
   b.L = Vector3d(0, I * v0 / r, 0);  // rolling
   const double x0 = b.x.x(), a = 5 * mu_r * 9.81 / 7;

@@ -22,8 +22,8 @@ using Eigen::Vector3d;
 
 Case periodic_box(int n) {
   Case c = test::free_space(n);
-  c.lateral = Lateral::periodic;
-  c.domain_m = {0.035, 0.035, 0.05};  // 3 neighbour cells of 1.5 d for 7 mm spheres
+  c.scene.lateral = Lateral::periodic;
+  c.scene.domain_m = {0.035, 0.035, 0.05};  // 3 neighbour cells of 1.5 d for 7 mm spheres
   return c;
 }
 
@@ -32,12 +32,12 @@ Case periodic_box(int n) {
 TEST(PeriodicTest, ContactAcrossTheEdgeEqualsOneInside) {
   auto collide = [](double x_centre, const char* lateral) {
     Case c = periodic_box(2);
-    c.lateral = test::named<Lateral>(lateral);
-    c.restitution = 0.3;
-    System s(c, make_sphere(c.d_env_m));
+    c.scene.lateral = test::named<Lateral>(lateral);
+    c.contact.restitution = 0.3;
+    System s(c, make_sphere(c.grain.d_env_m));
     s.initialise();
     auto& b = s.bodies();
-    const double L = c.domain_m[0];
+    const double L = c.scene.domain_m[0];
     auto wrap = [&](double x) { return x - L * std::floor(x / L); };
     b[0].x = Vector3d(wrap(x_centre - 0.005), 0.0175, 0.025);
     b[1].x = Vector3d(wrap(x_centre + 0.005), 0.0175, 0.025);
@@ -55,9 +55,9 @@ TEST(PeriodicTest, ContactAcrossTheEdgeEqualsOneInside) {
 
 TEST(PeriodicTest, NarrowBoxIsRefusedWithTheWidthItNeeds) {
   Case c = periodic_box(2);
-  c.domain_m = {0.02, 0.03, 0.05};
+  c.scene.domain_m = {0.02, 0.03, 0.05};
   try {
-    System s(c, make_sphere(c.d_env_m));
+    System s(c, make_sphere(c.grain.d_env_m));
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("at least 3 neighbour cells"), std::string::npos) << e.what();
@@ -68,7 +68,7 @@ TEST(PeriodicTest, NarrowBoxIsRefusedWithTheWidthItNeeds) {
 
 TEST(PeriodicTest, SetupLeavesNoOverlapWithAnyImage) {
   Case c = periodic_box(60);
-  c.gravity_m_s2 = 9.81;
+  c.integration.gravity_m_s2 = 9.81;
   const auto owned = test::placed_dendrites(c, 60, 60, {0.04, 0.04, 0.08}, 60);
   System& s = *owned;
   bool outside_margin = false;
@@ -110,25 +110,25 @@ TEST(PeriodicTest, RegionPastThePeriodicWidthCountsEachCellOnce) {
 
 TEST(PeriodicTest, ResumedRunAcrossTheEdgeEqualsUninterruptedRun) {
   Case c = periodic_box(30);
-  c.gravity_m_s2 = 9.81;
-  c.drag_time_s = 0.05;
-  c.friction = 0.3;
-  c.domain_m = {0.035, 0.035, 0.06};
-  System a(c, make_sphere(c.d_env_m));
+  c.integration.gravity_m_s2 = 9.81;
+  c.integration.drag_time_s = 0.05;
+  c.contact.friction = 0.3;
+  c.scene.domain_m = {0.035, 0.035, 0.06};
+  System a(c, make_sphere(c.grain.d_env_m));
   a.initialise();
   for (auto& b : a.bodies()) b.v.x() = 0.3;  // a drift that carries grains over the edge
   for (int k = 0; k < 3000; ++k) a.step();
   const std::string ck = (std::filesystem::temp_directory_path() / "grainpack_periodic.ckpt").string();
   a.save(ck);
   for (int k = 0; k < 3000; ++k) a.step();
-  System b(c, make_sphere(c.d_env_m));
+  System b(c, make_sphere(c.grain.d_env_m));
   b.load(ck);
   for (int k = 0; k < 3000; ++k) b.step();
   bool crossed = false;
   for (std::size_t g = 0; g < a.bodies().size(); ++g) {
     EXPECT_EQ(a.bodies()[g].x, b.bodies()[g].x) << g;
     EXPECT_EQ(a.bodies()[g].v, b.bodies()[g].v) << g;
-    crossed |= a.bodies()[g].x.x() > c.domain_m[0];
+    crossed |= a.bodies()[g].x.x() > c.scene.domain_m[0];
   }
   EXPECT_TRUE(crossed) << "no grain crossed the edge: the test tests nothing";
 }

@@ -28,12 +28,12 @@ E named(const std::string& name) {
 // n spheres in a 5 cm box without gravity, drag or sleeping.
 inline Case free_space(int n) {
   Case c;
-  c.shape = Shape::sphere;
-  c.n_grains = n;
-  c.domain_m = {0.05, 0.05, 0.05};
-  c.gravity_m_s2 = 0;
-  c.drag_time_s = 0;
-  c.sleep = false;
+  c.grain.shape = Shape::sphere;
+  c.scene.n_grains = n;
+  c.scene.domain_m = {0.05, 0.05, 0.05};
+  c.integration.gravity_m_s2 = 0;
+  c.integration.drag_time_s = 0;
+  c.stopping.sleep = false;
   return c;
 }
 
@@ -41,7 +41,7 @@ inline Case free_space(int n) {
 struct SphereOnSleeper {
   Case c;
   System s;
-  SphereOnSleeper(double mu, double wake_speed) : c(scene(mu, wake_speed)), s(c, make_sphere(c.d_env_m)) {
+  SphereOnSleeper(double mu, double wake_speed) : c(scene(mu, wake_speed)), s(c, make_sphere(c.grain.d_env_m)) {
     s.initialise();
     auto& b = s.bodies();
     b[0].x = Eigen::Vector3d(0.025, 0.025, 0.0035);
@@ -50,18 +50,18 @@ struct SphereOnSleeper {
   }
   static Case scene(double mu, double wake_speed) {
     Case c = free_space(2);
-    c.gravity_m_s2 = 9.81;
-    c.drag_time_s = 0.02;
-    c.sleep = true;
-    c.domain_m = {0.05, 0.05, 0.2};
-    c.wake_speed_m_s = wake_speed;
-    c.friction = mu;
+    c.integration.gravity_m_s2 = 9.81;
+    c.integration.drag_time_s = 0.02;
+    c.stopping.sleep = true;
+    c.scene.domain_m = {0.05, 0.05, 0.2};
+    c.stopping.wake_speed_m_s = wake_speed;
+    c.contact.friction = mu;
     return c;
   }
   // Sphere 1 just touching sphere 0 at 'angle' from the vertical (in x), moving at v.
   void place(double angle, const Eigen::Vector3d& v) {
     auto& b = s.bodies();
-    b[1].x = b[0].x + (c.d_env_m - 2e-7) * Eigen::Vector3d(std::sin(angle), 0, std::cos(angle));
+    b[1].x = b[0].x + (c.grain.d_env_m - 2e-7) * Eigen::Vector3d(std::sin(angle), 0, std::cos(angle));
     b[1].v = v;
     b[1].L.setZero();
   }
@@ -69,11 +69,11 @@ struct SphereOnSleeper {
 
 // n dendrites of a few contact spheres, placed by random sequential addition in a box.
 inline std::unique_ptr<System> placed_dendrites(Case c, int n, int n_spheres, std::array<double, 3> domain, double theta_deg = 45) {
-  c.shape = Shape::dendrite;
-  c.theta_deg = theta_deg;
-  c.n_spheres = n_spheres;
-  c.n_grains = n;
-  c.domain_m = domain;
+  c.grain.shape = Shape::dendrite;
+  c.grain.theta_deg = theta_deg;
+  c.grain.n_spheres = n_spheres;
+  c.scene.n_grains = n;
+  c.scene.domain_m = domain;
   auto s = std::make_unique<System>(c, make_template(c));
   s->initialise();
   return s;
@@ -85,7 +85,7 @@ inline void expect_weight_only(System& s) {
   for (const auto& f : F) {
     EXPECT_NEAR(f.x(), 0, 1e-15);
     EXPECT_NEAR(f.y(), 0, 1e-15);
-    EXPECT_NEAR(f.z(), -s.mass() * s.config().gravity_m_s2, 1e-15);
+    EXPECT_NEAR(f.z(), -s.mass() * s.config().integration.gravity_m_s2, 1e-15);
   }
 }
 
@@ -93,10 +93,10 @@ inline void expect_weight_only(System& s) {
 // bit-for-bit tests, in a few seconds.
 inline Case small_dendrite_case() {
   Case c;
-  c.shape = Shape::dendrite;
-  c.n_spheres = 80;
-  c.n_grains = 30;
-  c.domain_m = {0.04, 0.04, 0.06};
+  c.grain.shape = Shape::dendrite;
+  c.grain.n_spheres = 80;
+  c.scene.n_grains = 30;
+  c.scene.domain_m = {0.04, 0.04, 0.06};
   return c;
 }
 

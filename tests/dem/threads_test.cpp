@@ -30,9 +30,9 @@ System run_on(const Case& c, int threads, int steps) {
 // its sphere lists as it goes, on one thread and on two: the same grains, bit for bit.
 TEST(ThreadsTest, FrictionalBedWithSleepersIsTheSameOnOneAndTwoThreads) {
   Case c = test::small_dendrite_case();
-  c.friction = 0.3;
-  c.wall_friction = 0.3;
-  c.sleep_speed_m_s = 2e-3;  // sleepers early in the run
+  c.contact.friction = 0.3;
+  c.contact.wall_friction = 0.3;
+  c.stopping.sleep_speed_m_s = 2e-3;  // sleepers early in the run
   const int steps = 12000;
   const System one = run_on(c, 1, steps), two = run_on(c, 2, steps);
   int asleep = 0;
@@ -48,9 +48,9 @@ TEST(ThreadsTest, FrictionalBedWithSleepersIsTheSameOnOneAndTwoThreads) {
 // The same with multirate stepping: fliers, skipped far pairs and the boundary checks.
 TEST(ThreadsTest, MultirateBedIsTheSameOnOneAndTwoThreads) {
   Case c = test::small_dendrite_case();
-  c.friction = 0.3;
-  c.sleep = false;
-  c.free_flight_steps = 16;
+  c.contact.friction = 0.3;
+  c.stopping.sleep = false;
+  c.integration.free_flight_steps = 16;
   const int steps = 9600;
   const System one = run_on(c, 1, steps), two = run_on(c, 2, steps);
   ASSERT_GT(two.stats().flights, 0);
@@ -63,10 +63,10 @@ TEST(ThreadsTest, MultirateBedIsTheSameOnOneAndTwoThreads) {
 // The implicit dashpots: each grain's damping matrix summed in its list's order, whatever the threads.
 TEST(ThreadsTest, ImplicitDashpotBedIsTheSameOnOneAndTwoThreads) {
   Case c = test::small_dendrite_case();
-  c.friction = 0.3;
-  c.sleep = false;
-  c.implicit_dashpot = true;
-  c.dt_fraction = 0.2;
+  c.contact.friction = 0.3;
+  c.stopping.sleep = false;
+  c.contact.implicit_dashpot = true;
+  c.integration.dt_fraction = 0.2;
   const int steps = 6000;
   const System one = run_on(c, 1, steps), two = run_on(c, 2, steps);
   ASSERT_GT(two.stats().threaded_steps, steps / 4) << "the threaded loops hardly ran";
@@ -109,9 +109,9 @@ TEST(ThreadsTest, SlabsMoveHalfWayTowardsEqualBusyTimes) {
 // merge: the same records, so the same grains bit for bit.
 TEST(ThreadsTest, RecordsMergedOnTheThreadsAreThoseOfTheSerialMerge) {
   Case c = test::small_dendrite_case();
-  c.friction = 0.3;
-  c.wall_friction = 0.3;
-  c.sleep = false;
+  c.contact.friction = 0.3;
+  c.contact.wall_friction = 0.3;
+  c.stopping.sleep = false;
   const int steps = 6000;
   auto run = [&](bool in_place) {
     const int before = omp_get_max_threads();
@@ -135,11 +135,11 @@ TEST(ThreadsTest, RecordsMergedOnTheThreadsAreThoseOfTheSerialMerge) {
 // stretch of every per-grain array: the same poses, the labels sorted by (wrapped) x.
 TEST(ThreadsTest, NumberingByXRelabelsThePlacementInLateralOrder) {
   Case c = test::free_space(60);
-  c.lateral = Lateral::periodic;
-  c.gravity_m_s2 = 9.81;
+  c.scene.lateral = Lateral::periodic;
+  c.integration.gravity_m_s2 = 9.81;
   auto placed = [&](bool by_x) {
     Case k = c;
-    k.number_by_x = by_x;
+    k.integration.number_by_x = by_x;
     return test::placed_dendrites(k, 60, 60, {0.04, 0.04, 0.08});
   };
   const auto in_order_owned = placed(false), by_x_owned = placed(true);
