@@ -125,6 +125,10 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/grainpackConfigVersion.cm
 install(FILES ${PROJECT_BINARY_DIR}/grainpackConfig.cmake
               ${PROJECT_BINARY_DIR}/grainpackConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grainpack)
+# The .pc files find the prefix from their own place: one level up per component of the libdir
+# (lib/pkgconfig, or Debian's multiarch lib/x86_64-linux-gnu/pkgconfig).
+file(RELATIVE_PATH GRAINPACK_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" GRAINPACK_PC_TO_PREFIX "${GRAINPACK_PC_TO_PREFIX}")
 configure_file(cmake/grainpack.pc.in ${PROJECT_BINARY_DIR}/grainpack.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/grainpack.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 if(TARGET grainpack_fortran)  # pkg-config grainpack-fortran: the module's directory and library

@@ -38,3 +38,5 @@ if(MPI_CXX_FOUND)
   target_link_libraries(gp_sweep PRIVATE MPI::MPI_CXX)
   target_compile_definitions(gp_sweep PRIVATE GRAINPACK_HAVE_MPI)
 endif()
+# The DEM stage's programs install beside the library's tools (the grainpack-tools package).
+install(TARGETS gp_dem gp_sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -11,13 +11,21 @@ using namespace grainpack::dem;
 
 Spring record(std::uint64_t lo, std::uint64_t hi, double x) { return {spring_key(lo, hi, 1, 2), Eigen::Vector3d(x, 0, 0), 0.5}; }
 
-TEST(ContactHistoryTest, MergeKeepsSleepersRecordsAndTheStepsOwn) {
-  std::vector<Body> bodies(4);
-  bodies[2].asleep = bodies[3].asleep = 1;
+// n grains in index order on the threads, an empty history.
+struct Grains {
+  std::vector<Body> bodies;
   ThreadPartition threads;
-  threads.reset(bodies.size());
   ContactHistory h;
-  h.reset(bodies.size());
+  explicit Grains(std::size_t n) : bodies(n) {
+    threads.reset(n);
+    h.reset(n);
+  }
+};
+
+TEST(ContactHistoryTest, MergeKeepsSleepersRecordsAndTheStepsOwn) {
+  Grains s(4);
+  auto& [bodies, threads, h] = s;
+  bodies[2].asleep = bodies[3].asleep = 1;
   // Step 1: pairs (0,1), (2,3) and sleeper 2 on the floor are written.
   h.written(0).push_back(record(0, 1, 1.0));
   h.written(2).push_back(record(2, 3, 2.0));
@@ -36,11 +44,8 @@ TEST(ContactHistoryTest, MergeKeepsSleepersRecordsAndTheStepsOwn) {
 }
 
 TEST(ContactHistoryTest, RecordsWrittenOutOfOrderAreSorted) {
-  std::vector<Body> bodies(3);
-  ThreadPartition threads;
-  threads.reset(bodies.size());
-  ContactHistory h;
-  h.reset(bodies.size());
+  Grains s(3);
+  auto& [bodies, threads, h] = s;
   // Grain 2 wrote a record keyed on 0 (its partner was asleep or flying): the merge sorts.
   h.written(1).push_back(record(1, 2, 1.0));
   h.written(2).push_back(record(0, 2, 2.0));
