@@ -21,3 +21,10 @@ target_link_libraries(lookup_shipped PRIVATE grainpack grainpack::internal GSL::
 target_compile_definitions(lookup_shipped PRIVATE GRAINPACK_BUILTIN_DENDRITIC="${embed_dendritic}" GRAINPACK_BUILTIN_GLOBULAR="${embed_globular}")
 add_test(NAME bench.lookup_shipped_smoke COMMAND lookup_shipped 1000)
 set_tests_properties(bench.lookup_shipped_smoke PROPERTIES LABELS bench)
+# The other benchmark programs, kept building and running by a few iterations each.
+add_test(NAME bench.lookup_bench_smoke COMMAND lookup_bench --benchmark_min_time=0.001)
+set_tests_properties(bench.lookup_bench_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "batch/monotone_derivs/21 +[0-9]")
+add_test(NAME bench.interp_error_smoke COMMAND interp_error)
+set_tests_properties(bench.interp_error_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\\| 81 x 81 \\| [0-9]")
+add_test(NAME bench.cache_line_pingpong_smoke COMMAND cache_line_pingpong)
+set_tests_properties(bench.cache_line_pingpong_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "round trip [0-9]+ ns")
