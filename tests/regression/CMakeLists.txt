@@ -169,3 +169,11 @@ endif()
 # the case parser, system.hpp at most 150 lines, no function in precompute/ over 80 lines.
 add_test(NAME regression.dem_structure COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem_structure.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(regression.dem_structure PROPERTIES LABELS "regression;dem")
+if(GRAINPACK_BUILD_PRECOMPUTE)
+  # The table maker on a fixture sweep of fake results: each node's mean, sd and count of the runs
+  # that count, the nodes in chi and St order, a run that does not count left out.
+  add_test(NAME regression.table_maker_on_fixtures
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/table_maker.py $<TARGET_FILE:gp_sweep> $<TARGET_FILE:grainpack_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table_maker)
+  set_tests_properties(regression.table_maker_on_fixtures PROPERTIES LABELS regression)
+endif()
