@@ -177,3 +177,11 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table_maker)
   set_tests_properties(regression.table_maker_on_fixtures PROPERTIES LABELS regression)
 endif()
+if(GRAINPACK_BUILD_PRECOMPUTE AND GRAINPACK_BUILD_TOOLS)
+  # The shipped reports (experiment rows, table against experiments, leave-one-out) are what
+  # their scripts make from the committed data, byte for byte.
+  add_test(NAME regression.shipped_reports_regenerate
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/shipped_reports.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gp_dem> $<TARGET_FILE:grainpack_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/shipped_reports)
+  set_tests_properties(regression.shipped_reports_regenerate PROPERTIES LABELS regression)
+endif()
