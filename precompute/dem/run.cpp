@@ -251,9 +251,11 @@ bool result_g(const nlohmann::json& j, double& g, double& g_se, double& chi, std
 }
 }  // namespace
 
-bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status, double* awake_fraction) {
+bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status, double* awake_fraction,
+                   std::string* code_version) {
   if (!std::filesystem::exists(path)) return false;
   const nlohmann::json j = read_result_json(path);
+  if (code_version) *code_version = j.value("code_version", "");
   if (awake_fraction) {
     // grains still moving at the stop over all grains (0 when the file does not say)
     const int awake = j.contains("run") ? j["run"].value("awake_at_stop", 0) : 0;

@@ -47,9 +47,10 @@ bool region_settled(const System& sys, double z_stop);
 // If the result file already exists it is read back instead of rerunning (resumable sweeps).
 RunResult run_case(const Case& c, bool quiet = false);
 // Reads g and its standard error from a result file (used by the table maker).
-// awake_fraction (if given): the grains still moving at the stop, over all grains.
+// awake_fraction (if given): the grains still moving at the stop, over all grains;
+// code_version (if given): the build that made it ("" before result format v3).
 bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status,
-                   double* awake_fraction = nullptr);
+                   double* awake_fraction = nullptr, std::string* code_version = nullptr);
 
 }  // namespace grainpack::dem
 

@@ -3,13 +3,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "run.hpp"
 
@@ -36,11 +33,7 @@ RunVerdict judge_run(const std::string& prefix) {
   RunVerdict v;
   double awake = 0;
   const std::string path = prefix + ".result.json";
-  if (!read_result_g(path, v.g, v.g_se, v.chi, v.status, &awake)) return v;
-  {
-    std::ifstream in(path);
-    v.code_version = nlohmann::json::parse(in, nullptr, false).value("code_version", "");
-  }
+  if (!read_result_g(path, v.g, v.g_se, v.chi, v.status, &awake, &v.code_version)) return v;  // one read of the file
   if (v.status == "equilibrium" || v.status == "omega_equilibrium") {
     v.state = RunState::counts;
     return v;
