@@ -28,9 +28,14 @@ target_include_directories(grainpack_dem PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_executable(gp_dem gp_dem.cpp)
 target_link_libraries(gp_dem PRIVATE grainpack_dem)
 
+# The table builder's plan and node rules (tested alone in dem_tests).
+add_library(grainpack_sweep STATIC sweep/plan.cpp sweep/rules.cpp)
+target_include_directories(grainpack_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(grainpack_sweep PRIVATE -Wall -Wextra)
+
 # The sweep driver: MPI when available (one job per rank in turn), serial otherwise.
 add_executable(gp_sweep sweep.cpp)
-target_link_libraries(gp_sweep PRIVATE grainpack_dem)
+target_link_libraries(gp_sweep PRIVATE grainpack_dem grainpack_sweep)
 target_include_directories(gp_sweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(gp_sweep grainpack_git_version)
 find_package(MPI COMPONENTS CXX)

@@ -38,6 +38,8 @@
 #include "dem/run.hpp"
 #include "dem/run_rules.hpp"
 #include "grainpack/version.h"
+#include "sweep/plan.hpp"
+#include "sweep/rules.hpp"
 #include "table.hpp"
 
 namespace fs = std::filesystem;
@@ -51,9 +53,11 @@ struct Sweep {
   std::string family;                  // dendritic | globular, written to the table header
   std::string uncertainty;             // what the replica sd leaves out (systematic errors), for the header
   std::string partial;                 // set: a partial table of the finished nodes (what is left out)
+  std::vector<std::pair<std::string, std::string>> build_meta;  // gp_sweep build: the target, its cost, the builds behind it
   std::vector<std::string> shapes;     // override lines "k=v k=v": the chi axis
   std::vector<double> drag_times;      // one St node per drag time (liquid-free model)
   std::vector<std::string> st_nodes;   // or one St node per override line (liquid model)
+  bool node_rules = false;             // node_rules = table: each node's numerical inputs from sweep::node_rules
   double extent_lo = -3, extent_hi = 1;  // log10 St extent when there is one St node
 };
 
@@ -79,6 +83,10 @@ Sweep read_sweep(const std::string& path) {
     else if (k == "vary") s.shapes.push_back(v);
     else if (k == "st_node") s.st_nodes.push_back(v);
     else if (k == "uncertainty") s.uncertainty = v;
+    else if (k == "node_rules") {
+      if (v != "table" && v != "none") f.fail("must be table (the builder's rules for each node, docs/table_builder.md) or none");
+      s.node_rules = v == "table";
+    }
     else if (k == "family") {
       if (v != "dendritic" && v != "globular") f.fail("must be dendritic or globular");
       s.family = v;
@@ -92,7 +100,7 @@ Sweep read_sweep(const std::string& path) {
       if (e[0] > e[1]) f.fail("need 'lo hi' with lo <= hi");
       s.extent_lo = e[0];
       s.extent_hi = e[1];
-    } else f.fail("unknown key (base, out_dir, table, family, uncertainty, replicas, vary, st_node, drag_times_s, log10_st_extent)");
+    } else f.fail("unknown key (base, out_dir, table, family, uncertainty, replicas, node_rules, vary, st_node, drag_times_s, log10_st_extent)");
   }
   if (s.base_text.empty() || s.out_dir.empty() || s.shapes.empty()) throw std::runtime_error(path + ": needs base, out_dir and vary");
   if (!s.st_nodes.empty() && !s.drag_times.empty()) throw std::runtime_error(path + ": give the St axis by st_node or by drag_times_s, not both");
@@ -153,40 +161,71 @@ std::map<std::string, std::string> overrides_of(const Sweep& s, const std::strin
 
 std::size_t n_st(const Sweep& s) { return s.st_nodes.empty() ? s.drag_times.size() : s.st_nodes.size(); }
 
-std::vector<Job> jobs_of(const Sweep& s) {
-  std::vector<Job> jobs;
-  std::vector<std::map<std::string, std::string>> kvs;
-  std::vector<std::string> tags;
+// The sweep's lines parsed once: each shape's and each St node's overrides and name part.
+struct NodeLines {
+  std::vector<std::map<std::string, std::string>> shape_kv, st_kv;
+  std::vector<std::string> shape_tag, st_tag;
+};
+
+NodeLines node_lines(const Sweep& s) {
+  NodeLines L;
   for (const auto& line : s.shapes) {
     std::string tag;
-    kvs.push_back(overrides_of(s, line, &tag));
-    tags.push_back(tag);
+    L.shape_kv.push_back(overrides_of(s, line, &tag));
+    L.shape_tag.push_back(tag);
   }
+  for (std::size_t b = 0; b < n_st(s); ++b) {
+    std::string node;
+    if (!s.st_nodes.empty()) L.st_kv.push_back(overrides_of(s, s.st_nodes[b], &node));
+    else L.st_kv.push_back(s.drag_times[b] > 0 ? std::map<std::string, std::string>{{"drag_time_s", std::to_string(s.drag_times[b])}}
+                                                : std::map<std::string, std::string>{});
+    L.st_tag.push_back(s.st_nodes.empty() ? "tau" + std::to_string(b) : node);
+  }
+  return L;
+}
+
+// The value of key in a case text ("" when it is not set there).
+std::string base_value(const std::string& text, const std::string& key) {
+  for (const kv::Field& f : kv::read_fields(text, "base case", {}))
+    if (f.key == key) return f.value;
+  return "";
+}
+
+// Node b's Stokes number as its lines give it (for the node rules).
+double node_stokes(const Sweep& s, const NodeLines& L, std::size_t a, std::size_t b) {
+  for (const auto* kv : {&L.st_kv[b], &L.shape_kv[a]})
+    if (kv->count("stokes_number")) return std::stod(kv->at("stokes_number"));
+  const std::string v = base_value(s.base_text, "stokes_number");
+  if (v.empty()) throw std::runtime_error(s.path + ": node_rules = table needs each St node's stokes_number");
+  return std::stod(v);
+}
+
+// One job: the base case, then the node rules (node_rules = table), the shape's line, the St
+// node's line, the seed.
+Job job_of(const Sweep& s, const NodeLines& L, std::size_t a, std::size_t b, int seed) {
+  std::map<std::string, std::string> all;
+  if (s.node_rules) all = sweep::node_rules(node_stokes(s, L, a, b));
+  for (const auto* kv : {&L.shape_kv[a], &L.st_kv[b]})
+    for (const auto& [k, v] : *kv) all[k] = v;
+  all["seed"] = std::to_string(seed);
+  all["vtk"] = "false";
+  Job j;
+  j.name = L.shape_tag[a] + "_" + L.st_tag[b] + "_s" + std::to_string(seed);
+  j.text = override_keys(s.base_text, all);
+  j.shape = static_cast<int>(a);
+  j.st = static_cast<int>(b);
+  j.seed = seed;
+  return j;
+}
+
+std::vector<Job> jobs_of(const Sweep& s) {
+  const NodeLines L = node_lines(s);
+  std::vector<Job> jobs;
   // Replica-major order, so that a partial sweep already covers every node once; within a
   // replica, St node by St node in the sweep file's order.
   for (int r = 1; r <= s.replicas; ++r)
     for (std::size_t b = 0; b < n_st(s); ++b)
-      for (std::size_t a = 0; a < kvs.size(); ++a) {
-        auto all = kvs[a];
-        std::string st_tag;
-        if (!s.st_nodes.empty()) {
-          std::string node;
-          for (const auto& [k, v] : overrides_of(s, s.st_nodes[b], &node)) all[k] = v;
-          st_tag = "_" + node;
-        } else {
-          if (s.drag_times[b] > 0) all["drag_time_s"] = std::to_string(s.drag_times[b]);
-          st_tag = "_tau" + std::to_string(b);
-        }
-        all["seed"] = std::to_string(r);
-        all["vtk"] = "false";
-        Job j;
-        j.name = tags[a] + st_tag + "_s" + std::to_string(r);
-        j.text = override_keys(s.base_text, all);
-        j.shape = static_cast<int>(a);
-        j.st = static_cast<int>(b);
-        j.seed = r;
-        jobs.push_back(j);
-      }
+      for (std::size_t a = 0; a < L.shape_kv.size(); ++a) jobs.push_back(job_of(s, L, a, b, r));
   return jobs;
 }
 
@@ -333,12 +372,13 @@ void describe_table(detail::TableData& t, const Sweep& s, bool liquid, const std
   const std::vector<std::pair<std::string, std::string>> rest = {
       {"shapes", shapes},
       {"st_nodes", nodes},
-      {"seeds", "1.." + std::to_string(s.replicas)},
+      {"seeds", s.build_meta.empty() ? "1.." + std::to_string(s.replicas) : "1..n_runs at each node"},
       {"dem_base_case", base},
       {"producer", std::string("gp_sweep, libgrainpack ") + GP_VERSION_STRING + " git " + GRAINPACK_GIT_DESCRIBE},
       {"command", command},
       {"date", date}};
   t.meta.insert(t.meta.end(), rest.begin(), rest.end());
+  t.meta.insert(t.meta.end() - 3, s.build_meta.begin(), s.build_meta.end());  // before producer, command, date
   if (st_order.size() == 1) t.meta.push_back({"st_dependence", "one St node: the table is flat in St over log10_st_extent (the paper: weak St dependence at low St)"});
 }
 
@@ -482,6 +522,135 @@ int run_jobs(const std::vector<Job>& jobs, const Sweep& s, int rank, int size) {
   return failed;
 }
 
+// ---- gp_sweep build: replicas where a node's standard error is above the target, cheapest first ----
+
+struct BuildOptions {
+  sweep::PlanInputs plan;
+  double budget_core_s = INFINITY;  // the table's whole cost, every finished run of the sweep counted
+  int max_runs = 64;                // a node's cap (a node whose sd will not settle)
+  bool plan_only = false;           // --plan: report the plan, run nothing
+};
+
+// Whether another process holds the job's lock (a run in progress there).
+bool running_elsewhere(const std::string& prefix) {
+  if (!fs::exists(prefix + ".lock")) return false;
+  JobLock probe(prefix + ".lock");
+  return !probe.held();
+}
+
+// Every node's runs on disk: seeds 1, 2, ... up to the first one neither finished nor running
+// (next_seed: the seed a new run of the node takes); done: the jobs with a result.
+std::vector<sweep::NodeRuns> node_states(const Sweep& s, const NodeLines& L, int max_runs, std::vector<int>& next_seed,
+                                         std::vector<Job>& done, std::map<std::string, int>& versions) {
+  std::vector<sweep::NodeRuns> nodes;
+  next_seed.clear(), done.clear(), versions.clear();
+  for (std::size_t b = 0; b < n_st(s); ++b)
+    for (std::size_t a = 0; a < L.shape_kv.size(); ++a) {
+      sweep::NodeRuns n;
+      n.shape = static_cast<int>(a), n.st = static_cast<int>(b);
+      int seed = 1;
+      for (;; ++seed) {
+        const Job j = job_of(s, L, a, b, seed);
+        const std::string prefix = (fs::path(s.out_dir) / j.name).string();
+        const dem::RunVerdict v = dem::judge_run(prefix);
+        if (v.state == RunState::none) {
+          if (seed <= max_runs && running_elsewhere(prefix)) {
+            ++n.pending;
+            continue;
+          }
+          break;
+        }
+        done.push_back(j);
+        ++versions[v.code_version.empty() ? "(not recorded)" : v.code_version];
+        n.cost_core_s.push_back(v.core_s);
+        if (v.state == RunState::counts) n.g.push_back(v.g);
+        else ++n.not_counted, n.why_not = v.why;
+      }
+      next_seed.push_back(seed);
+      nodes.push_back(n);
+    }
+  return nodes;
+}
+
+std::string node_name(const NodeLines& L, const sweep::NodeRuns& n) { return L.shape_tag[n.shape] + "_" + L.st_tag[n.st]; }
+
+// One line of the build's progress: stdout, and appended to <out_dir>/build_progress.tsv (the
+// cost against the table's error as the build goes).
+void report_progress(const Sweep& s, const NodeLines& L, const std::vector<sweep::NodeRuns>& nodes, const sweep::Plan& p,
+                     const BuildOptions& o, int rank) {
+  int runs = 0;
+  for (const auto& n : nodes) runs += static_cast<int>(n.cost_core_s.size());
+  std::printf("[build %d] %d runs, %.3f core-h spent%s; se <= %.4f at %d of %zu nodes; se max %.4f (%s), rms %.4f; "
+              "to go ~%d runs, ~%.2f core-h\n",
+              rank, runs, p.core_s_spent / 3600,
+              std::isfinite(o.budget_core_s) ? (" of " + std::to_string(o.budget_core_s / 3600).substr(0, 5)).c_str() : "", o.plan.target_se,
+              p.nodes_met, nodes.size(), p.se_max, p.worst >= 0 ? node_name(L, nodes[p.worst]).c_str() : "-", p.se_rms, p.runs_left,
+              p.core_s_left / 3600);
+  std::fflush(stdout);
+  if (o.plan_only) return;
+  const std::string path = (fs::path(s.out_dir) / "build_progress.tsv").string();
+  const bool fresh = !fs::exists(path);
+  std::ofstream log(path, std::ios::app);
+  if (fresh) log << "# date\truns\tcore_h_spent\ttarget_se\tnodes_met\tnodes\tse_max\tse_rms\truns_to_go\tcore_h_to_go\n";
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  log << date << '\t' << runs << '\t' << p.core_s_spent / 3600 << '\t' << o.plan.target_se << '\t' << p.nodes_met << '\t'
+      << nodes.size() << '\t' << p.se_max << '\t' << p.se_rms << '\t' << p.runs_left << '\t' << p.core_s_left / 3600 << '\n';
+}
+
+// Runs one job under its lock; false if another process took it first.
+bool run_build_job(const Sweep& s, const Job& j, int rank) {
+  const dem::Case c = case_of(s, j);
+  JobLock lock(c.measurement.output_prefix + ".lock");
+  if (!lock.held() || fs::exists(c.measurement.output_prefix + ".result.json")) return false;
+  std::fprintf(stderr, "[build %d] %s\n", rank, j.name.c_str());
+  try {
+    const auto r = dem::run_case(c, true);
+    std::fprintf(stderr, "[build %d] %s: %s g = %.4f\n", rank, j.name.c_str(), r.status.c_str(), r.region.g);
+  } catch (const std::exception& e) {
+    // A run that fails leaves no result: the node would pick it again, so the build stops here.
+    throw std::runtime_error(j.name + ": FAILED: " + e.what() + " (its checkpoint is kept)");
+  }
+  return true;
+}
+
+// The build's loop: plan, run the node the plan names, again, until every node meets the target,
+// the budget is spent or the rest is running elsewhere. Returns whether every node met it.
+bool build_table(const Sweep& s, const BuildOptions& o, int rank, std::vector<Job>& done, std::map<std::string, int>& versions,
+                 sweep::Plan& plan) {
+  const NodeLines L = node_lines(s);
+  for (;;) {
+    std::vector<int> next_seed;
+    const auto nodes = node_states(s, L, o.max_runs, next_seed, done, versions);
+    plan = sweep::make_plan(nodes, o.plan);
+    report_progress(s, L, nodes, plan, o, rank);
+    if (o.plan_only) return plan.nodes_met == static_cast<int>(nodes.size());
+    if (plan.next < 0) {
+      // What is left runs elsewhere: wait for it, since a finished run may leave its node short.
+      const bool pending = std::any_of(nodes.begin(), nodes.end(), [](const sweep::NodeRuns& n) { return n.pending > 0; });
+      if (!pending) return plan.nodes_met == static_cast<int>(nodes.size());
+      ::sleep(2);
+      continue;
+    }
+    const auto& n = nodes[plan.next];
+    // A node whose runs mostly do not count would take runs to the cap: its case needs fixing.
+    if (n.not_counted >= 2 && n.not_counted > static_cast<int>(n.g.size()))
+      throw std::runtime_error(node_name(L, n) + ": " + std::to_string(n.not_counted) + " of " + std::to_string(n.cost_core_s.size()) +
+                               " runs do not count (the last: " + n.why_not + "); the build stops: fix the node's case (gp_sweep case)");
+    if (next_seed[plan.next] > o.max_runs) {
+      std::fprintf(stderr, "[build %d] %s: %d runs, the cap (--max-runs); stopping\n", rank, node_name(L, n).c_str(), o.max_runs);
+      return false;
+    }
+    if (plan.core_s_spent + plan.nodes[plan.next].cost_core_s > o.budget_core_s) {
+      std::fprintf(stderr, "[build %d] budget spent: %.3f core-h, the next run (%s) ~%.0f core-s\n", rank, plan.core_s_spent / 3600,
+                   node_name(L, n).c_str(), plan.nodes[plan.next].cost_core_s);
+      return false;
+    }
+    run_build_job(s, job_of(s, L, n.shape, n.st, next_seed[plan.next]), rank);
+  }
+}
+
 // gp_sweep table (or the end of a run): the table once every job is done, or (--partial) the
 // nodes finished so far; rank 0 writes it.
 void write_table(const Sweep& s, const std::vector<Job>& all_jobs, const std::string& cmd, const std::string& sweep_path,
@@ -500,6 +669,116 @@ void write_table(const Sweep& s, const std::vector<Job>& all_jobs, const std::st
     make_table(s, all_jobs, std::string("gp_sweep table ") + sweep_path);
 }
 
+// gp_sweep build's end: the table from every run so far, its header saying what the target was,
+// whether each node met it, what the runs cost and which builds made them.
+void write_built_table(Sweep s, const BuildOptions& o, const std::vector<Job>& done, const std::map<std::string, int>& versions,
+                       const sweep::Plan& plan, const std::string& sweep_path) {
+  if (s.table_path.empty()) throw std::runtime_error(sweep_path + ": no table key: nothing to write");
+  for (const auto& e : plan.nodes)
+    if (e.runs == 0) {
+      std::fprintf(stderr, "table not written: a node has no run that counts yet\n");
+      return;
+    }
+  std::string made_by;
+  for (const auto& [v, n] : versions) made_by += (made_by.empty() ? "" : "; ") + v + " (" + std::to_string(n) + " runs)";
+  char target[256];
+  std::snprintf(target, sizeof target, "g_std/sqrt(n_runs) <= %g at %d of %zu nodes (largest %.4f); %.2f core-h over %zu runs", o.plan.target_se,
+                plan.nodes_met, plan.nodes.size(), plan.se_max, plan.core_s_spent / 3600, done.size());
+  s.build_meta = {{"target_se", target}, {"code_versions", made_by}};
+  if (versions.size() > 1) std::fprintf(stderr, "warning: the table's runs were made by %zu code versions: %s\n", versions.size(), made_by.c_str());
+  char cmd[160];
+  std::snprintf(cmd, sizeof cmd, "gp_sweep build %s --target-se %g", sweep_path.c_str(), o.plan.target_se);
+  make_table(s, done, cmd);
+}
+
+// The command line: what each subcommand reads.
+struct Cli {
+  std::string sweep_path, job_name, partial_out;
+  std::vector<std::string> only;
+  bool list_json = false;
+  BuildOptions build;
+  double budget_core_h = INFINITY;
+};
+
+void add_build_command(CLI::App& app, Cli& c) {
+  auto* b = app.add_subcommand("build", "add replicas where a node's standard error of the mean is above --target-se, cheapest "
+                                        "information first, until every node meets it or the budget is spent; resumes, shares "
+                                        "the sweep with other processes or MPI ranks; then writes the table");
+  b->add_option("sweep", c.sweep_path, "sweep file")->required()->check(CLI::ExistingFile);
+  b->add_option("--target-se", c.build.plan.target_se, "target standard error of each node's mean g")->required()->check(CLI::Range(1e-6, 1.0));
+  b->add_option("--budget-core-hours", c.budget_core_h, "the table's whole cost, every finished run counted (default: none)")
+      ->check(CLI::PositiveNumber);
+  b->add_option("--min-runs", c.build.plan.min_runs, "fewest runs a node may stop at [3]")->check(CLI::Range(2, 1000));
+  b->add_option("--max-runs", c.build.max_runs, "most runs a node may take [64]")->check(CLI::Range(2, 10000));
+  b->add_flag("--plan", c.build.plan_only, "report the plan (nodes meeting the target, runs and core-hours to go) and run nothing");
+}
+
+void add_commands(CLI::App& app, Cli& c) {
+  app.require_subcommand(1);
+  for (const auto& [name, what] : {std::pair<const char*, const char*>{"run", "run the jobs not yet done, then write the table"},
+                                   {"table", "write the table from the finished results"},
+                                   {"list", "list the jobs and their state (done, started, to do)"}})
+    app.add_subcommand(name, what)->add_option("sweep", c.sweep_path, "sweep file")->required()->check(CLI::ExistingFile);
+  auto* case_cmd = app.add_subcommand("case", "print one job's case file (to inspect it, or to run it alone with gp_dem)");
+  case_cmd->add_option("sweep", c.sweep_path, "sweep file")->required()->check(CLI::ExistingFile);
+  case_cmd->add_option("job", c.job_name, "job name (gp_sweep list)")->required();
+  add_build_command(app, c);
+  app.get_subcommand("run")->add_option("--only", c.only, "run only the jobs whose name contains one of these (repeatable); "
+                                                          "the table is written once every job is done");
+  app.get_subcommand("list")->add_option("--only", c.only, "list only the jobs whose name contains one of these");
+  app.get_subcommand("list")->add_flag("--json", c.list_json,
+                                       "one JSON object a line per job: name, state (done | started | to_do), counts, g, g_se, chi, "
+                                       "status, why (not counted), code_version, prefix; scripts read which runs count from it");
+  app.get_subcommand("table")->add_option("--partial", c.partial_out,
+                                          "write a table of the nodes finished so far to this file instead (for inspection)");
+}
+
+// gp_sweep build: the loop on every rank, then rank 0 writes the table from the final state.
+int run_build(const Sweep& s, Cli c, int rank) {
+  c.build.budget_core_s = c.budget_core_h * 3600;
+  std::vector<Job> done;
+  std::map<std::string, int> versions;
+  sweep::Plan plan;
+  const bool met = build_table(s, c.build, rank, done, versions, plan);
+  if (c.build.plan_only) return 0;
+#ifdef GRAINPACK_HAVE_MPI
+  MPI_Barrier(MPI_COMM_WORLD);
+  BuildOptions final_state = c.build;
+  final_state.plan_only = true;
+  if (rank == 0) build_table(s, final_state, rank, done, versions, plan);
+#endif
+  if (rank == 0) write_built_table(s, c.build, done, versions, plan, c.sweep_path);
+  return met ? 0 : 4;
+}
+
+int run_command(const Cli& c, const std::string& cmd, int rank, int size) {
+  int rc = 0;
+  const Sweep s = read_sweep(c.sweep_path);
+  const auto all_jobs = jobs_of(s);
+  std::vector<Job> jobs;
+  for (const auto& j : all_jobs)
+    if (c.only.empty() || std::any_of(c.only.begin(), c.only.end(), [&](const std::string& o) { return j.name.find(o) != std::string::npos; }))
+      jobs.push_back(j);
+  if (std::error_code ec; fs::create_directories(s.out_dir, ec), ec)
+    throw std::runtime_error(s.out_dir + ": cannot create the sweep's output folder (out_dir of " + c.sweep_path + "): " + ec.message());
+  if (cmd == "case" && rank == 0) {
+    const auto it = std::find_if(all_jobs.begin(), all_jobs.end(), [&](const Job& j) { return j.name == c.job_name; });
+    if (it == all_jobs.end()) throw std::runtime_error(c.sweep_path + ": no job named '" + c.job_name + "' (gp_sweep list)");
+    case_of(s, *it);  // the text parses
+    std::printf("%s", it->text.c_str());
+  }
+  if (cmd == "list" && rank == 0) list_jobs(s, jobs, c.list_json);
+  if (cmd == "run") {
+    if (run_jobs(jobs, s, rank, size) > 0) rc = 3;
+#ifdef GRAINPACK_HAVE_MPI
+    MPI_Barrier(MPI_COMM_WORLD);
+#endif
+  }
+  if (cmd == "build") rc = run_build(s, c, rank);
+  if (cmd == "table" || (cmd == "run" && !s.table_path.empty())) write_table(s, all_jobs, cmd, c.sweep_path, c.partial_out, rank);
+  return rc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -512,60 +791,13 @@ int main(int argc, char** argv) {
   int rc = 0;
   CLI::App app{"gp_sweep: a sweep of DEM cases over shapes, Stokes numbers and replicas, resumable; "
                "mpirun -np N gp_sweep run ... spreads the jobs over ranks (docs/dem_case_format.md)"};
-  app.require_subcommand(1);
-  std::string sweep_path;
-  for (const auto& [name, what] : {std::pair<const char*, const char*>{"run", "run the jobs not yet done, then write the table"},
-                                   {"table", "write the table from the finished results"},
-                                   {"list", "list the jobs and their state (done, started, to do)"}})
-    app.add_subcommand(name, what)->add_option("sweep", sweep_path, "sweep file")->required()->check(CLI::ExistingFile);
-  std::string job_name;
-  auto* case_cmd = app.add_subcommand("case", "print one job's case file (to inspect it, or to run it alone with gp_dem)");
-  case_cmd->add_option("sweep", sweep_path, "sweep file")->required()->check(CLI::ExistingFile);
-  case_cmd->add_option("job", job_name, "job name (gp_sweep list)")->required();
-  std::vector<std::string> only;
-  app.get_subcommand("run")->add_option("--only", only, "run only the jobs whose name contains one of these (repeatable); "
-                                                        "the table is written once every job is done");
-  app.get_subcommand("list")->add_option("--only", only, "list only the jobs whose name contains one of these");
-  bool list_json = false;
-  app.get_subcommand("list")->add_flag("--json", list_json,
-                                       "one JSON object a line per job: name, state (done | started | to_do), counts, g, g_se, chi, "
-                                       "status, why (not counted), code_version, prefix; scripts read which runs count from it");
-  std::string partial_out;
-  app.get_subcommand("table")->add_option("--partial", partial_out,
-                                          "write a table of the nodes finished so far to this file instead (for inspection)");
+  Cli cli;
+  add_commands(app, cli);
   try {
     app.parse(argc, argv);
+    rc = run_command(cli, app.get_subcommands().front()->get_name(), rank, size);
   } catch (const CLI::ParseError& e) {
     rc = rank == 0 ? app.exit(e) : (e.get_exit_code() != 0);
-#ifdef GRAINPACK_HAVE_MPI
-    MPI_Finalize();
-#endif
-    return rc;
-  }
-  try {
-    const Sweep s = read_sweep(sweep_path);
-    const auto all_jobs = jobs_of(s);
-    std::vector<Job> jobs;
-    for (const auto& j : all_jobs)
-      if (only.empty() || std::any_of(only.begin(), only.end(), [&](const std::string& o) { return j.name.find(o) != std::string::npos; }))
-        jobs.push_back(j);
-    if (std::error_code ec; fs::create_directories(s.out_dir, ec), ec)
-      throw std::runtime_error(s.out_dir + ": cannot create the sweep's output folder (out_dir of " + sweep_path + "): " + ec.message());
-    const std::string cmd = app.get_subcommands().front()->get_name();
-    if (cmd == "case" && rank == 0) {
-      const auto it = std::find_if(all_jobs.begin(), all_jobs.end(), [&](const Job& j) { return j.name == job_name; });
-      if (it == all_jobs.end()) throw std::runtime_error(sweep_path + ": no job named '" + job_name + "' (gp_sweep list)");
-      case_of(s, *it);  // the text parses
-      std::printf("%s", it->text.c_str());
-    }
-    if (cmd == "list" && rank == 0) list_jobs(s, jobs, list_json);
-    if (cmd == "run") {
-      if (run_jobs(jobs, s, rank, size) > 0) rc = 3;
-#ifdef GRAINPACK_HAVE_MPI
-      MPI_Barrier(MPI_COMM_WORLD);
-#endif
-    }
-    if (cmd == "table" || (cmd == "run" && !s.table_path.empty())) write_table(s, all_jobs, cmd, sweep_path, partial_out, rank);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gp_sweep: %s\n", e.what());
     rc = 1;

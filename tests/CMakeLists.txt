@@ -26,8 +26,8 @@ add_subdirectory(consumer)
 if(GRAINPACK_BUILD_PRECOMPUTE)
   grainpack_test(dem_tests dem 2 dem/dem_test.cpp dem/friction_test.cpp dem/liquid_test.cpp dem/periodic_test.cpp dem/free_flight_test.cpp
                  dem/threads_test.cpp dem/implicit_dashpot_test.cpp dem/contact_laws_test.cpp
-                 dem/boundary_test.cpp dem/springs_test.cpp dem/parts_test.cpp)
-  target_link_libraries(dem_tests PRIVATE grainpack_dem)
+                 dem/boundary_test.cpp dem/springs_test.cpp dem/parts_test.cpp dem/sweep_plan_test.cpp)
+  target_link_libraries(dem_tests PRIVATE grainpack_dem grainpack_sweep)
 endif()
 if(GRAINPACK_BUILD_DEMO)
   grainpack_test(demo_tests demo 1 demo/demo_test.cpp)

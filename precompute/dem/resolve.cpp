@@ -109,7 +109,8 @@ namespace {
 
 bool output_only(const std::string& k) {
   // Output-only keys do not change the trajectory, so they do not invalidate a checkpoint.
-  return k == "output_prefix" || k == "checkpoint_wall_s" || k == "vtk" || k == "progress_wall_s" || k == "trace_every_s";
+  return k == "output_prefix" || k == "checkpoint_wall_s" || k == "vtk" || k == "progress_wall_s" || k == "trace_every_s" ||
+         k.rfind("groups_", 0) == 0;
 }
 
 std::string fmt(double v) {
@@ -161,6 +162,10 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
       {"added_mass_coefficient", fmt(c.liquid.added_mass_coefficient)}, {"drag_law", to_string(c.liquid.drag_law)}, {"hindered", b(c.liquid.hindered)},
       {"slab_height_d", fmt(c.liquid.slab_height_d)}, {"lubrication", to_string(c.liquid.lubrication)}, {"wall_friction", fmt(c.contact.wall_friction)},
       {"rolling_friction", fmt(c.contact.rolling_friction)}, {"release", to_string(c.scene.release)}, {"release_drop_m", fmt(c.scene.release_drop_m)},
+      // The groups as resolved for every fluid (a preset or custom fluid gives stokes_number = 0
+      // above: those come from its density and viscosity); derived, so out of the hash.
+      {"groups_stokes_number", fmt(c.groups.stokes)}, {"groups_density_ratio", fmt(c.groups.density_ratio)},
+      {"groups_reynolds", fmt(c.groups.re)}, {"groups_v_sed_m_s", fmt(c.groups.v_sed)},
   };
   std::sort(r.begin(), r.end());
   return r;

@@ -2,6 +2,8 @@
 // Case driver: progress line, periodic checkpoints, equilibrium check, outputs.
 #include "run.hpp"
 
+#include <omp.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -133,6 +135,7 @@ void write_result(const Case& c, const RunResult& r, const std::string& path) {
               {"mean_unbalanced_force_over_weight", r.mean_unbalanced}, {"awake_at_stop", r.awake_at_stop}, {"wakeups", r.wakeups},
               {"list_builds", r.list_builds}, {"overlapping_sphere_pairs_evaluated", r.contact_evals}, {"resumed", r.resumed},
               {"threaded_steps", r.threaded_steps},  // since the last resume
+              {"threads", omp_get_max_threads()},
               {"final_state_hash", hash_text(r.final_state_hash)}};
   if (c.integration.free_flight_steps > 1) {
     o["run"]["free_flight_steps"] = c.integration.free_flight_steps;
@@ -252,10 +255,11 @@ bool result_g(const nlohmann::json& j, double& g, double& g_se, double& chi, std
 }  // namespace
 
 bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status, double* awake_fraction,
-                   std::string* code_version) {
+                   std::string* code_version, double* core_s) {
   if (!std::filesystem::exists(path)) return false;
   const nlohmann::json j = read_result_json(path);
   if (code_version) *code_version = j.value("code_version", "");
+  if (core_s && j.contains("run")) *core_s = j["run"].value("wall_time_s", 0.0) * j["run"].value("threads", 1);
   if (awake_fraction) {
     // grains still moving at the stop over all grains (0 when the file does not say)
     const int awake = j.contains("run") ? j["run"].value("awake_at_stop", 0) : 0;
@@ -282,7 +286,12 @@ RunResult finished_result(const Case& c, const std::string& result_path, bool qu
   std::string st;
   if (!result_g(j, r.region.g, r.region.g_se, r.chi, st)) throw std::runtime_error(result_path + ": unreadable result file (delete it to rerun)");
   r.status = st;
-  if (!quiet) std::fprintf(stderr, "%s: already done (g = %.4f)\n", result_path.c_str(), r.region.g);
+  // Same case, another build: chaotic runs need not agree bit for bit, so say which made it.
+  const std::string made_by = j.value("code_version", "");
+  if (made_by != GRAINPACK_GIT_DESCRIBE)
+    std::fprintf(stderr, "%s: reused, made by code version %s, not by this build (%s); delete it to rerun with this one\n",
+                 result_path.c_str(), made_by.empty() ? "(not recorded)" : made_by.c_str(), GRAINPACK_GIT_DESCRIBE);
+  else if (!quiet) std::fprintf(stderr, "%s: already done (g = %.4f)\n", result_path.c_str(), r.region.g);
   return r;
 }
 

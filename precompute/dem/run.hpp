@@ -48,9 +48,10 @@ bool region_settled(const System& sys, double z_stop);
 RunResult run_case(const Case& c, bool quiet = false);
 // Reads g and its standard error from a result file (used by the table maker).
 // awake_fraction (if given): the grains still moving at the stop, over all grains;
-// code_version (if given): the build that made it ("" before result format v3).
+// code_version (if given): the build that made it ("" before result format v3);
+// core_s (if given): its cost, wall time x threads (threads 1 when the file does not say).
 bool read_result_g(const std::string& path, double& g, double& g_se, double& chi, std::string& status,
-                   double* awake_fraction = nullptr, std::string* code_version = nullptr);
+                   double* awake_fraction = nullptr, std::string* code_version = nullptr, double* core_s = nullptr);
 
 }  // namespace grainpack::dem
 

@@ -33,7 +33,7 @@ RunVerdict judge_run(const std::string& prefix) {
   RunVerdict v;
   double awake = 0;
   const std::string path = prefix + ".result.json";
-  if (!read_result_g(path, v.g, v.g_se, v.chi, v.status, &awake, &v.code_version)) return v;  // one read of the file
+  if (!read_result_g(path, v.g, v.g_se, v.chi, v.status, &awake, &v.code_version, &v.core_s)) return v;  // one read of the file
   if (v.status == "equilibrium" || v.status == "omega_equilibrium") {
     v.state = RunState::counts;
     return v;

@@ -24,6 +24,7 @@ struct RunVerdict {
   std::string status;                // the result's status
   std::string why;                   // for a result that does not count
   std::string code_version;          // the build that made the result ("" before result format v3)
+  double core_s = 0;                 // its cost: wall time x threads
 };
 
 // g_omega's change over the last kPlateauWindow of the run's trace PREFIX.trace.tsv (NAN without one).

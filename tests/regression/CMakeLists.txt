@@ -176,6 +176,11 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/table_maker.py $<TARGET_FILE:gp_sweep> $<TARGET_FILE:grainpack_cli>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table_maker)
   set_tests_properties(regression.table_maker_on_fixtures PROPERTIES LABELS regression)
+  # The table builder on real runs: plan, budget stop, two processes to the target, resume.
+  add_test(NAME regression.table_builder_to_target
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/table_builder.py $<TARGET_FILE:gp_sweep> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/table_builder)
+  set_tests_properties(regression.table_builder_to_target PROPERTIES LABELS regression PROCESSORS 2)
 endif()
 if(GRAINPACK_BUILD_PRECOMPUTE AND GRAINPACK_BUILD_TOOLS)
   # The shipped reports (experiment rows, table against experiments, leave-one-out) are what

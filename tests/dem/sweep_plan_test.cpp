@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The table builder's plan (precompute/sweep/plan.hpp) and node rules (rules.hpp), without runs:
+// which node gets the next replica, when a node meets the target, what is left to pay.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sweep/plan.hpp"
+#include "sweep/rules.hpp"
+
+namespace {
+
+using namespace grainpack::sweep;
+
+NodeRuns node(int shape, int st, std::vector<double> g, double cost_each) {
+  NodeRuns n;
+  n.shape = shape, n.st = st, n.g = g;
+  n.cost_core_s.assign(g.size(), cost_each);
+  return n;
+}
+
+PlanInputs target(double se) {
+  PlanInputs in;
+  in.target_se = se;
+  return in;
+}
+
+TEST(SweepPlanTest, NodesWithoutRunsComeFirstCheapestFirst) {
+  // St column 0 costs 100 core-s a run, column 1 costs 10: the empty node of the cheap column first.
+  std::vector<NodeRuns> n = {node(0, 0, {0.40, 0.41, 0.42}, 100), node(1, 0, {}, 0), node(0, 1, {0.5, 0.5, 0.5}, 10), node(1, 1, {}, 0)};
+  const Plan p = make_plan(n, target(0.004));
+  EXPECT_EQ(p.next, 3);
+  EXPECT_DOUBLE_EQ(p.nodes[1].cost_core_s, 100);  // from its St column
+  EXPECT_DOUBLE_EQ(p.nodes[3].cost_core_s, 10);
+  EXPECT_DOUBLE_EQ(p.core_s_spent, 330);
+}
+
+TEST(SweepPlanTest, RunsNeededFollowTheShrunkSd) {
+  // Own sd 0.012 over 3 runs, pooled column sd the same: (0.012 / 0.004)^2 = 9 runs.
+  std::vector<NodeRuns> n = {node(0, 0, {0.388, 0.400, 0.412}, 50)};
+  const Plan p = make_plan(n, target(0.004));
+  EXPECT_NEAR(p.nodes[0].sd_own, 0.012, 1e-12);
+  EXPECT_NEAR(p.nodes[0].sd_planned, 0.012, 1e-12);
+  EXPECT_EQ(p.nodes[0].runs_needed, 9);
+  EXPECT_FALSE(p.nodes[0].met);
+  EXPECT_EQ(p.next, 0);
+  EXPECT_EQ(p.runs_left, 6);
+  EXPECT_DOUBLE_EQ(p.core_s_left, 300);
+  EXPECT_NEAR(p.se_max, 0.012 / std::sqrt(3.0), 1e-12);
+}
+
+TEST(SweepPlanTest, ALuckyLowSdIsShrunkTowardsItsColumn) {
+  // Three equal replicas (sd 0) beside a noisy node of the same column: the plan does not trust
+  // the zero, so the quiet node still needs more runs than its own se says.
+  std::vector<NodeRuns> n = {node(0, 0, {0.40, 0.40, 0.40}, 10), node(1, 0, {0.38, 0.40, 0.42, 0.40, 0.38, 0.42}, 10)};
+  const Plan p = make_plan(n, target(0.004));
+  EXPECT_LT(p.nodes[0].sd_own, 1e-12);
+  EXPECT_GT(p.nodes[0].sd_planned, 0.01);
+  EXPECT_FALSE(p.nodes[0].met);
+  EXPECT_GT(p.nodes[0].runs_needed, 3);
+}
+
+TEST(SweepPlanTest, MetNeedsMinRunsAndTheOwnSe) {
+  std::vector<NodeRuns> n = {node(0, 0, {0.400, 0.401}, 10)};  // se 0.0005 but two runs
+  EXPECT_FALSE(make_plan(n, target(0.004)).nodes[0].met);
+  n[0].g.push_back(0.402), n[0].cost_core_s.push_back(10);
+  PlanInputs in = target(0.004);
+  in.prior_dof = 0;  // the own sd alone
+  const Plan p = make_plan(n, in);
+  EXPECT_TRUE(p.nodes[0].met);
+  EXPECT_EQ(p.next, -1);
+  EXPECT_EQ(p.nodes_met, 1);
+  EXPECT_EQ(p.runs_left, 0);
+}
+
+TEST(SweepPlanTest, CheapestInformationFirst) {
+  // Same sd, same runs; one node 10x dearer: the cheap node is run until its next run buys less
+  // variance per core-s than the dear node's, sd^2/(k(k+1))/cost.
+  std::vector<NodeRuns> n = {node(0, 0, {0.39, 0.40, 0.41}, 100), node(1, 1, {0.39, 0.40, 0.41}, 10)};
+  EXPECT_EQ(make_plan(n, target(0.001)).next, 1);
+  for (int k = 0; k < 8; ++k) n[1].g.push_back(k % 2 ? 0.39 : 0.41), n[1].cost_core_s.push_back(10);
+  // Now k = 11 against 3: 1/(11*12*10) = 7.6e-4 against 1/(3*4*100) = 8.3e-4 (sd alike): the dear one.
+  EXPECT_EQ(make_plan(n, target(0.001)).next, 0);
+}
+
+TEST(SweepPlanTest, PendingRunsCountTowardsTheTarget) {
+  std::vector<NodeRuns> n = {node(0, 0, {0.388, 0.400, 0.412}, 50)};
+  n[0].pending = 6;  // the other processes run the six it needs
+  const Plan p = make_plan(n, target(0.004));
+  EXPECT_EQ(p.next, -1);
+  EXPECT_FALSE(p.nodes[0].met);
+  EXPECT_EQ(p.runs_left, 0);
+}
+
+TEST(SweepRulesTest, TheNodeRulesByStokesNumber) {
+  const auto plateau = node_rules(1e-3);
+  EXPECT_EQ(plateau.at("inertia_scale"), "10");
+  EXPECT_EQ(plateau.at("free_flight_steps"), "10");  // 32 / sqrt(10)
+  EXPECT_EQ(plateau.at("sleep"), "false");
+  EXPECT_EQ(plateau.at("stop_scope"), "all");
+  EXPECT_EQ(plateau.at("implicit_dashpot"), "true");
+  const auto viscous = node_rules(0.1);
+  EXPECT_EQ(viscous.count("inertia_scale"), 0u);
+  EXPECT_EQ(viscous.at("free_flight_steps"), "32");
+  EXPECT_EQ(viscous.at("sleep"), "false");
+  const auto inertial = node_rules(100);
+  EXPECT_EQ(inertial.count("sleep"), 0u);  // the base case's sleeping
+  EXPECT_EQ(inertial.count("stop_scope"), 0u);
+  EXPECT_EQ(node_rules(kNoSleepStokes).count("sleep"), 0u);
+  EXPECT_THROW(node_rules(0), std::invalid_argument);
+  EXPECT_THROW(node_rules(NAN), std::invalid_argument);
+}
+
+}  // namespace
