@@ -226,6 +226,15 @@ std::vector<Job> jobs_of(const Sweep& s) {
   for (int r = 1; r <= s.replicas; ++r)
     for (std::size_t b = 0; b < n_st(s); ++b)
       for (std::size_t a = 0; a < L.shape_kv.size(); ++a) jobs.push_back(job_of(s, L, a, b, r));
+  // Then the replicas gp_sweep build added beyond them (a result, a checkpoint or a lock on disk).
+  for (std::size_t b = 0; b < n_st(s); ++b)
+    for (std::size_t a = 0; a < L.shape_kv.size(); ++a)
+      for (int r = s.replicas + 1;; ++r) {
+        Job j = job_of(s, L, a, b, r);
+        const std::string prefix = (fs::path(s.out_dir) / j.name).string();
+        if (!fs::exists(prefix + ".result.json") && !fs::exists(prefix + ".ckpt") && !fs::exists(prefix + ".lock")) break;
+        jobs.push_back(std::move(j));
+      }
   return jobs;
 }
 
@@ -274,12 +283,27 @@ bool same_but_provenance(const std::string& path, const std::string& text) {
 struct NodeRuns {
   std::vector<double> chi, log10_st;
   std::vector<std::vector<double>> g;  // [shape * n_st + node]
+  std::vector<std::string> fluid;      // each St node's fluid, as its runs resolved it
   bool liquid = false;
 };
 
+// What an St node's runs settled in: the groups' density ratio, the fluid, the release, and the
+// density scaling where the node rules set one (the table's st_node_fluids header).
+std::string fluid_of(const dem::Case& c) {
+  if (!dem::has_liquid(c)) return "no liquid (background drag time " + std::to_string(c.integration.drag_time_s) + " s)";
+  char b[256];
+  std::snprintf(b, sizeof b, "density_ratio %.4g, fluid %s (%.4g kg/m3, %.4g Pa s), release %s", c.groups.density_ratio,
+                dem::to_string(c.liquid.fluid).c_str(), c.liquid.fluid_density_kg_m3, c.liquid.fluid_viscosity_pa_s,
+                dem::to_string(c.scene.release).c_str());
+  std::string out = b;
+  if (c.integration.inertia_scale != 1) out += ", inertia_scale " + std::to_string(c.integration.inertia_scale).substr(0, 6);
+  return out;
+}
+
 NodeRuns collect_node_runs(const Sweep& s, const std::vector<Job>& jobs) {
   const std::size_t ns = n_st(s), na = s.shapes.size();
-  NodeRuns r{std::vector<double>(na, -1), std::vector<double>(ns, NAN), std::vector<std::vector<double>>(na * ns), false};
+  NodeRuns r{std::vector<double>(na, -1), std::vector<double>(ns, NAN), std::vector<std::vector<double>>(na * ns),
+             std::vector<std::string>(ns), false};
   for (const auto& j : jobs) {
     const dem::Case c = case_of(s, j);
     double g, se, chi;
@@ -300,6 +324,7 @@ NodeRuns collect_node_runs(const Sweep& s, const std::vector<Job>& jobs) {
                                " for one shape and " + std::to_string(std::pow(10, l)) + " for '" + s.shapes[j.shape] +
                                "': a table node needs one St for every shape (give it by stokes_number)");
     node = l;
+    if (r.fluid[j.st].empty()) r.fluid[j.st] = fluid_of(c);
     r.g[j.shape * n_st(s) + j.st].push_back(g);
   }
   return r;
@@ -346,8 +371,9 @@ detail::TableData table_of(const Sweep& s, const NodeRuns& r, std::vector<std::s
 }
 
 // The table's header: what it holds, how it was made, by which build and command.
-void describe_table(detail::TableData& t, const Sweep& s, bool liquid, const std::vector<std::size_t>& shape_order,
+void describe_table(detail::TableData& t, const Sweep& s, const NodeRuns& runs, const std::vector<std::size_t>& shape_order,
                     const std::vector<std::size_t>& st_order, const std::string& command) {
+  const bool liquid = runs.liquid;
   std::string shapes;
   for (std::size_t a : shape_order) shapes += (shapes.empty() ? "" : "; ") + s.shapes[a];
   std::string base;
@@ -367,11 +393,17 @@ void describe_table(detail::TableData& t, const Sweep& s, bool liquid, const std
     t.meta.push_back({"source", "DEM: gp_dem (libgrainpack precompute), frictionless clumped spheres, Kelvin-Voigt contacts at critical damping, background Stokes drag; the paper's low-St protocol (Olmedilla et al., PRE 97, 012910, 2018)"});
   }
   t.meta.push_back({"g_std", "sample standard deviation over replicas (different seeds); n_runs = replica count; runs stopped at rest, or at their time limit with at most 5 % of the grains awake or with g_omega moved by less than its standard error over the last fifth of the run"});
-  std::string nodes;
-  for (std::size_t b : st_order) nodes += (nodes.empty() ? "" : "; ") + (s.st_nodes.empty() ? std::string("base") : s.st_nodes[b]);
+  std::string nodes, fluids;
+  for (std::size_t b : st_order) {
+    nodes += (nodes.empty() ? "" : "; ") + (s.st_nodes.empty() ? std::string("base") : s.st_nodes[b]);
+    char st[48];
+    std::snprintf(st, sizeof st, "log10_st %.6g: ", runs.log10_st[b]);
+    fluids += (fluids.empty() ? "" : "; ") + std::string(st) + runs.fluid[b];
+  }
   const std::vector<std::pair<std::string, std::string>> rest = {
       {"shapes", shapes},
       {"st_nodes", nodes},
+      {"st_node_fluids", fluids},
       {"seeds", s.build_meta.empty() ? "1.." + std::to_string(s.replicas) : "1..n_runs at each node"},
       {"dem_base_case", base},
       {"producer", std::string("gp_sweep, libgrainpack ") + GP_VERSION_STRING + " git " + GRAINPACK_GIT_DESCRIBE},
@@ -386,7 +418,7 @@ void make_table(const Sweep& s, const std::vector<Job>& jobs, const std::string&
   const NodeRuns runs = collect_node_runs(s, jobs);
   std::vector<std::size_t> shape_order, st_order;
   detail::TableData t = table_of(s, runs, shape_order, st_order);
-  describe_table(t, s, runs.liquid, shape_order, st_order, command);
+  describe_table(t, s, runs, shape_order, st_order, command);
   // A table whose data and header are those already on disk is left as it is: rerunning a finished
   // sweep (a resumed worker does) must not turn a shipped table's checksum over its date alone.
   const std::string text = detail::format_table(t);
@@ -467,11 +499,13 @@ class JobLock {
 // Each job with its state: done (g and status; whether it counts), started (a checkpoint), or to do.
 void list_jobs(const Sweep& s, const std::vector<Job>& jobs, bool json) {
   int done = 0;
+  std::map<std::string, int> versions;
   for (const auto& j : jobs) {
     const dem::Case c = case_of(s, j);
     const dem::RunVerdict v = dem::judge_run(c.measurement.output_prefix);
     const char* state = v.state != RunState::none ? "done" : fs::exists(c.measurement.output_prefix + ".ckpt") ? "started" : "to_do";
     done += v.state != RunState::none;
+    if (v.state != RunState::none) ++versions[v.code_version.empty() ? "(not recorded)" : v.code_version];
     if (json) {
       nlohmann::ordered_json o = {{"name", j.name}, {"state", state}, {"counts", v.state == RunState::counts}, {"prefix", c.measurement.output_prefix}};
       if (v.state != RunState::none) {
@@ -486,7 +520,12 @@ void list_jobs(const Sweep& s, const std::vector<Job>& jobs, bool json) {
       std::printf("%-40s %s\n", j.name.c_str(), state[0] == 's' ? "started" : "to do");
     }
   }
-  if (!json) std::printf("%d of %zu jobs done\n", done, jobs.size());
+  if (json) return;
+  std::printf("%d of %zu jobs done\n", done, jobs.size());
+  // Chaotic runs agree with another build's only statistically: say which builds the table rests on.
+  std::string made_by;
+  for (const auto& [v, n] : versions) made_by += (made_by.empty() ? "" : ", ") + v + " (" + std::to_string(n) + ")";
+  if (!versions.empty()) std::printf("made by %zu code version%s: %s\n", versions.size(), versions.size() > 1 ? "s" : "", made_by.c_str());
 }
 
 // This rank's jobs (job k on rank k mod size), each under its lock. A job that stops on an error
