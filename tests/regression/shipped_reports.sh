@@ -26,7 +26,7 @@ check() {  # check [--any-status] FILE COMMAND...: COMMAND's output must be FILE
 export GP_DEM="$gp_dem"
 check docs/validation/experiments.csv /usr/bin/python3 scripts/experiments_csv.py
 for fam in dendritic globular; do
-  # (exits 1 when a row lies outside 2 combined sd: the report says which; finish_tables.sh goes on)
+  # (exits 1 when a row lies beyond 2 combined sd or the rows fail chi^2: the report says which; finish_tables.sh goes on)
   check --any-status docs/tables/vs_experiments_$fam.md /usr/bin/python3 scripts/table_vs_experiments.py tables/dem_$fam.v2.csv docs/validation/experiments.csv "$grainpack"
   check docs/tables/loo_$fam.md "$grainpack" table loo tables/dem_$fam.v2.csv
 done
