@@ -21,6 +21,10 @@ enum class Fluid { none, glycerol, glycerol_water, water, air, custom, groups };
 enum class Lubrication { none, legendre };
 enum class Release { rest, terminal, free_fall };
 enum class StopScope { all, omega };
+// How the auto inputs scale: physical (caps and floors in m/s and s, the impact stiffness in
+// N/m) or grain (every one in the grain's own units, so that two realisations of one set of groups
+// are one dimensionless case: docs/dem_case_format.md, "Scaling").
+enum class Scaling { physical, grain };
 
 // Each enum's names as a case file writes them, in declaration order.
 template <class E>
@@ -39,6 +43,8 @@ template <>
 const std::vector<const char*>& enum_names<StopScope>();
 template <>
 const std::vector<const char*>& enum_names<DragLaw>();
+template <>
+const std::vector<const char*>& enum_names<Scaling>();
 template <class E>
 std::string to_string(E e) { return enum_names<E>()[static_cast<std::size_t>(e)]; }
 // The value named s; false (e untouched) if none is.
@@ -95,6 +101,7 @@ struct SceneInputs {
   double fill_fraction = 0;        // > 0: the fill region's height is set so its envelope fraction is this
   Release release = Release::rest;  // terminal: the single-grain settling speed; free_fall: from release_drop_m
   double release_drop_m = 0.5;     // free-fall drop before the grains reach the fill region (Eq. A2's h)
+  bool domain_in_d = false, release_drop_in_d = false;  // given as domain_d / release_drop_d (x d_env_m at reading)
 };
 
 // The contact model.
@@ -103,6 +110,7 @@ struct ContactInputs {
   bool kn_auto = false;            // kn_n_m = auto: scaled to the impact speed (resolve.hpp)
   double kn_static_ratio = 5000;   // auto kn: a resting grain compresses a contact by d / this ...
   double kn_impact_n_m = 0;        // ... or kn = this (v / 3.13 m/s)^2, the larger
+  double kn_impact_ratio = 0;      // scaling = grain: ... or kn = this rho_s d v^2, the larger
   double wall_stiffness_ratio = 0.5;  // semirigid walls: k_wall = ratio * kn
   double restitution = 0.0;        // 0 = critical damping (the paper's low-St protocol); the dry one with a liquid
   double friction = 0.0;           // Coulomb coefficient between grains (0: frictionless, as the paper)
@@ -150,6 +158,7 @@ struct StoppingInputs {
   double wake_speed_m_s = 2e-3;    // a sleeper wakes when hit faster than this
   double max_time_s = 30;          // simulated-time limit
   bool sleep_speed_auto = false, wake_speed_auto = false, max_time_auto = false;  // given as auto (resolve.hpp)
+  double max_time_tau = 0;         // > 0: the time limit is this many d / v_sed (resolve.hpp)
   // Which grains must be at rest and balanced before the run stops: all, or those with centres
   // below the top of Omega plus stop_margin_d equivalent diameters (the grains that shape the
   // Voronoi cells measured in Omega), once no other grain moves faster than wake_speed_m_s;
@@ -194,6 +203,7 @@ struct Case {
   StoppingInputs stopping;
   MeasurementInputs measurement;
   LiquidInputs liquid;
+  Scaling scaling = Scaling::physical;  // of the auto inputs
   // The normalised key = value text, for the result file and the checkpoint hash.
   std::vector<std::pair<std::string, std::string>> echo;
   // Resolved (resolve.hpp): the case's groups, from its grain and fluid.

@@ -81,12 +81,14 @@ void add_scene_keys(Keys& k, Case& cs) {
   k.insert({
       {"n_grains", [&](const Ctx& c) { cs.scene.n_grains = integer(c, 1); if (cs.scene.n_grains > kMaxGrains) c.fail("must be <= " + std::to_string(kMaxGrains) + " (contact records key grains in 20 bits)"); }},
       {"domain_m", [&](const Ctx& c) { cs.scene.domain_m = numbers<3>(c); for (double v : cs.scene.domain_m) if (!(v > 0)) c.fail("sizes must be > 0"); }},
+      {"domain_d", [&](const Ctx& c) { cs.scene.domain_m = numbers<3>(c); cs.scene.domain_in_d = true; for (double v : cs.scene.domain_m) if (!(v > 0)) c.fail("sizes must be > 0"); }},
       {"seed", [&](const Ctx& c) { cs.scene.seed = static_cast<std::uint64_t>(integer(c, 0)); }},
       {"lateral", [&](const Ctx& c) { cs.scene.lateral = enum_value<Lateral>(c); }},
       {"fill_height_m", [&](const Ctx& c) { cs.scene.fill_height_m = nonneg(c); }},
       {"fill_fraction", [&](const Ctx& c) { cs.scene.fill_fraction = positive(c); if (cs.scene.fill_fraction >= 0.38) c.fail("must be below 0.38 (random sequential addition jams)"); }},
       {"release", [&](const Ctx& c) { cs.scene.release = enum_value<Release>(c); }},
       {"release_drop_m", [&](const Ctx& c) { cs.scene.release_drop_m = positive(c); }},
+      {"release_drop_d", [&](const Ctx& c) { cs.scene.release_drop_m = positive(c); cs.scene.release_drop_in_d = true; }},
   });
 }
 
@@ -96,6 +98,8 @@ void add_contact_keys(Keys& k, Case& cs) {
       {"kn_n_m", [&](const Ctx& c) { cs.contact.kn_auto = c.value == "auto"; if (!cs.contact.kn_auto) cs.contact.kn_n_m = positive(c); }},
       {"kn_static_ratio", [&](const Ctx& c) { cs.contact.kn_static_ratio = positive(c); }},
       {"kn_impact_n_m", [&](const Ctx& c) { cs.contact.kn_impact_n_m = positive(c); }},
+      {"kn_impact_ratio", [&](const Ctx& c) { cs.contact.kn_impact_ratio = positive(c); }},
+      {"scaling", [&](const Ctx& c) { cs.scaling = enum_value<Scaling>(c); }},
       {"wall_stiffness_ratio", [&](const Ctx& c) { cs.contact.wall_stiffness_ratio = positive(c); }},
       {"restitution", [&](const Ctx& c) { cs.contact.restitution = nonneg(c); if (cs.contact.restitution >= 1) c.fail("must be in [0, 1)"); }},
       {"friction", [&](const Ctx& c) { cs.contact.friction = nonneg(c); }},
@@ -131,6 +135,7 @@ void add_stopping_keys(Keys& k, Case& cs) {
       {"sleep_steps", [&](const Ctx& c) { cs.stopping.sleep_steps = integer(c, 1); }},
       {"wake_speed_m_s", [&](const Ctx& c) { cs.stopping.wake_speed_auto = c.value == "auto"; if (!cs.stopping.wake_speed_auto) cs.stopping.wake_speed_m_s = positive(c); }},
       {"max_time_s", [&](const Ctx& c) { cs.stopping.max_time_auto = c.value == "auto"; if (!cs.stopping.max_time_auto) cs.stopping.max_time_s = positive(c); }},
+      {"max_time_tau", [&](const Ctx& c) { cs.stopping.max_time_tau = positive(c); }},
       {"stop_scope", [&](const Ctx& c) { cs.stopping.stop_scope = enum_value<StopScope>(c); }},
       {"stop_margin_d", [&](const Ctx& c) { cs.stopping.stop_margin_d = nonneg(c); }},
   });
@@ -209,7 +214,7 @@ struct Reading {
 // Required: what the case is about has no sensible default; and the keys that go with one shape.
 void check_shape(Reading& r) {
   const Case& cs = r.cs;
-  std::vector<std::string> required = {"shape", "n_grains", "domain_m"};
+  std::vector<std::string> required = {"shape", "n_grains", r.given("domain_d") ? "domain_d" : "domain_m"};
   if (cs.grain.shape == Shape::dendrite) required.push_back("theta_deg");
   if (cs.grain.shape == Shape::globular) required.push_back("xi");
   if (cs.grain.shape == Shape::spheroid) required.push_back("aspect");
@@ -226,6 +231,19 @@ void check_shape(Reading& r) {
     r.at("sphere_inset").fail("applies to shape = dendrite only (the other shapes' spheres are the shape itself)");
   if (cs.stopping.stop_scope == StopScope::omega && !cs.stopping.sleep)
     r.at("stop_scope").fail("needs sleep = true (the region's rest is decided by its grains sleeping)");
+  for (const auto& [a, b] : {std::pair<const char*, const char*>{"domain_m", "domain_d"}, {"release_drop_m", "release_drop_d"},
+                             {"max_time_s", "max_time_tau"}, {"kn_impact_n_m", "kn_impact_ratio"}})
+    if (r.given(a) && r.given(b)) r.at(b).fail(std::string("give ") + a + " or " + b + ", not both");
+}
+
+// Lengths given in grain diameters (domain_d, release_drop_d, omega_d) to metres.
+void lengths_to_metres(Case& cs) {
+  const double d = cs.grain.d_env_m;
+  if (cs.measurement.region_in_d)
+    for (double& v : cs.measurement.omega_m) v *= d;
+  if (cs.scene.domain_in_d)
+    for (double& v : cs.scene.domain_m) v *= d;
+  if (cs.scene.release_drop_in_d) cs.scene.release_drop_m *= d;
 }
 
 // Which keys go with which fluid, and the liquid-free model's background drag; then the fluid resolved.
@@ -264,13 +282,19 @@ void check_and_resolve_liquid(Reading& r) {
 void check_and_resolve_auto(Reading& r) {
   Case& cs = r.cs;
   if (cs.scene.fill_fraction > 0 && r.given("fill_height_m")) r.at("fill_height_m").fail("give fill_height_m or fill_fraction, not both");
-  if (cs.measurement.trace_every_auto && !cs.stopping.max_time_auto) r.at("trace_every_s").fail("auto (a hundredth of max_time_s) needs max_time_s = auto");
-  for (const char* k : {"kn_static_ratio", "kn_impact_n_m"})
+  if (cs.measurement.trace_every_auto && !cs.stopping.max_time_auto && !r.given("max_time_tau"))
+    r.at("trace_every_s").fail("auto (a hundredth of max_time_s) needs max_time_s = auto or max_time_tau");
+  if (r.given("max_time_tau") && !has_liquid(cs)) r.at("max_time_tau").fail("is in settling times d / v_sed: it needs a liquid (set fluid)");
+  for (const char* k : {"kn_static_ratio", "kn_impact_n_m", "kn_impact_ratio"})
     if (r.given(k) && !cs.contact.kn_auto) r.at(k).fail("applies only with kn_n_m = auto");
+  const bool grain = cs.scaling == Scaling::grain;
+  if (grain && r.given("kn_impact_n_m")) r.at("kn_impact_n_m").fail("is in N/m: with scaling = grain give kn_impact_ratio (kn / (rho_s d v_sed^2))");
+  if (!grain && r.given("kn_impact_ratio")) r.at("kn_impact_ratio").fail("applies only with scaling = grain (with physical scaling give kn_impact_n_m)");
   if (cs.contact.kn_auto || cs.stopping.sleep_speed_auto || cs.stopping.wake_speed_auto || cs.stopping.max_time_auto) {
     const char* first = cs.contact.kn_auto ? "kn_n_m" : cs.stopping.sleep_speed_auto ? "sleep_speed_m_s" : cs.stopping.wake_speed_auto ? "wake_speed_m_s" : "max_time_s";
     if (!has_liquid(cs)) r.at(first).fail("auto scales to the liquid's settling speed: it needs a liquid (set fluid)");
-    if (cs.contact.kn_auto && !r.given("kn_impact_n_m")) r.at("kn_n_m").fail("kn_n_m = auto needs kn_impact_n_m (the stiffness at a 3.13 m/s impact)");
+    if (cs.contact.kn_auto && !grain && !r.given("kn_impact_n_m")) r.at("kn_n_m").fail("kn_n_m = auto needs kn_impact_n_m (the stiffness at a 3.13 m/s impact)");
+    if (cs.contact.kn_auto && grain && !r.given("kn_impact_ratio")) r.at("kn_n_m").fail("kn_n_m = auto with scaling = grain needs kn_impact_ratio (kn / (rho_s d v_sed^2))");
   }
   try {
     resolve_auto(cs);
@@ -316,10 +340,10 @@ Case parse_case(const std::string& text, const std::string& name) {
   }
   r.line = std::max(r.line, static_cast<int>(std::count(text.begin(), text.end(), '\n')));
   check_shape(r);
-  if (cs.measurement.region_in_d)
-    for (double& v : cs.measurement.omega_m) v *= cs.grain.d_env_m;
+  lengths_to_metres(cs);
   check_and_resolve_liquid(r);
-  if (r.given("release_drop_m") && cs.scene.release != Release::free_fall) r.at("release_drop_m").fail("applies only with release = free_fall");
+  for (const char* k : {"release_drop_m", "release_drop_d"})
+    if (r.given(k) && cs.scene.release != Release::free_fall) r.at(k).fail("applies only with release = free_fall");
   check_and_resolve_auto(r);
   check_omega(r);
   return cs;

@@ -43,6 +43,11 @@ const std::vector<const char*>& enum_names<StopScope>() {
   return n;
 }
 template <>
+const std::vector<const char*>& enum_names<Scaling>() {
+  static const std::vector<const char*> n = {"physical", "grain"};
+  return n;
+}
+template <>
 const std::vector<const char*>& enum_names<DragLaw>() {
   static const std::vector<const char*> n = {"none", "stokes", "appendix_a"};
   return n;
@@ -81,26 +86,39 @@ Groups case_groups(const Case& c) {
   return gr;
 }
 
+// The grain-scaled forms of the physical caps and floor below, in sqrt(g d) and sqrt(d / g):
+// their values for the tables' grain (d = 7.7 mm), where the physical rules were measured.
+constexpr double kSleepCapFroude = 2e-3 / 0.27484, kWakeCapFroude = 2e-2 / 0.27484, kTimeFloorFree = 10.0 / 0.028017;
+
 void resolve_auto(Case& cs) {
-  const double volume = std::numbers::pi / 6 * cs.grain.d_env_m * cs.grain.d_env_m * cs.grain.d_env_m;
+  const double d = cs.grain.d_env_m, volume = std::numbers::pi / 6 * d * d * d;
   const double area = cs.scene.domain_m[0] * cs.scene.domain_m[1], column = cs.scene.n_grains * volume / area;  // m of solid
   if (cs.scene.fill_fraction > 0) {
     cs.scene.fill_height_m = column / cs.scene.fill_fraction;
     if (cs.scene.fill_height_m > cs.scene.domain_m[2])
       throw ResolveError("fill_fraction", "needs a fill region " + std::to_string(cs.scene.fill_height_m) + " m tall, above the domain's height");
   }
-  if (!(cs.contact.kn_auto || cs.stopping.sleep_speed_auto || cs.stopping.wake_speed_auto || cs.stopping.max_time_auto)) return;
-  const double v = cs.groups.v_sed;
-  if (cs.contact.kn_auto) {
-    const double w = (cs.grain.density_kg_m3 - cs.liquid.fluid_density_kg_m3) * volume * cs.integration.gravity_m_s2;
-    cs.contact.kn_n_m = std::max(cs.contact.kn_static_ratio * w / cs.grain.d_env_m, cs.contact.kn_impact_n_m * (v / 3.13) * (v / 3.13));
+  const double v = cs.groups.v_sed, g = cs.integration.gravity_m_s2;
+  if (cs.stopping.max_time_tau > 0) {
+    cs.stopping.max_time_s = cs.stopping.max_time_tau * d / v;
+    if (cs.measurement.trace_every_auto) cs.measurement.trace_every_s = cs.stopping.max_time_s / 100;
   }
-  if (cs.stopping.sleep_speed_auto) cs.stopping.sleep_speed_m_s = std::min(0.004 * v, 2e-3);
-  if (cs.stopping.wake_speed_auto) cs.stopping.wake_speed_m_s = std::min(0.02 * v, 2e-2);
+  if (!(cs.contact.kn_auto || cs.stopping.sleep_speed_auto || cs.stopping.wake_speed_auto || cs.stopping.max_time_auto)) return;
+  const bool grain = cs.scaling == Scaling::grain;
+  if (cs.contact.kn_auto) {
+    const double w = (cs.grain.density_kg_m3 - cs.liquid.fluid_density_kg_m3) * volume * g;
+    const double impact = grain ? cs.contact.kn_impact_ratio * cs.grain.density_kg_m3 * d * v * v
+                                : cs.contact.kn_impact_n_m * (v / 3.13) * (v / 3.13);
+    cs.contact.kn_n_m = std::max(cs.contact.kn_static_ratio * w / d, impact);
+  }
+  const double froude_speed = std::sqrt(g * d);
+  if (cs.stopping.sleep_speed_auto) cs.stopping.sleep_speed_m_s = std::min(0.004 * v, grain ? kSleepCapFroude * froude_speed : 2e-3);
+  if (cs.stopping.wake_speed_auto) cs.stopping.wake_speed_m_s = std::min(0.02 * v, grain ? kWakeCapFroude * froude_speed : 2e-2);
   if (cs.stopping.max_time_auto) {
     const double top = cs.scene.fill_height_m > 0 ? std::min(cs.scene.fill_height_m, cs.scene.domain_m[2]) : cs.scene.domain_m[2];
     const double phi = column / top;
-    cs.stopping.max_time_s = std::max(10.0, 2.0 * column / (phi * std::pow(1 - phi, 4.65) * v));
+    const double floor = grain ? kTimeFloorFree * std::sqrt(d / g) : 10.0;
+    cs.stopping.max_time_s = std::max(floor, 2.0 * column / (phi * std::pow(1 - phi, 4.65) * v));
     if (cs.measurement.trace_every_auto) cs.measurement.trace_every_s = cs.stopping.max_time_s / 100;
   }
 }
@@ -164,7 +182,7 @@ std::vector<std::pair<std::string, std::string>> resolved_inputs(const Case& c) 
       {"rolling_friction", fmt(c.contact.rolling_friction)}, {"release", to_string(c.scene.release)}, {"release_drop_m", fmt(c.scene.release_drop_m)},
       // The groups as resolved for every fluid (a preset or custom fluid gives stokes_number = 0
       // above: those come from its density and viscosity); derived, so out of the hash.
-      {"groups_stokes_number", fmt(c.groups.stokes)}, {"groups_density_ratio", fmt(c.groups.density_ratio)},
+      {"scaling", to_string(c.scaling)}, {"groups_stokes_number", fmt(c.groups.stokes)}, {"groups_density_ratio", fmt(c.groups.density_ratio)},
       {"groups_reynolds", fmt(c.groups.re)}, {"groups_v_sed_m_s", fmt(c.groups.v_sed)},
   };
   std::sort(r.begin(), r.end());
@@ -177,7 +195,7 @@ namespace {
 bool hash_neutral(const std::string& k, const std::string& v) {
   return (k == "lateral" && v == "walls") || (k == "free_flight_steps" && v == "1") ||
          (k == "number_by_x" && v == "false") || (k == "inertia_scale" && v == "1") ||
-         (k == "implicit_dashpot" && v == "false");
+         (k == "implicit_dashpot" && v == "false") || (k == "scaling" && v == "physical");
 }
 }  // namespace
 

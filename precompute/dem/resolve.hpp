@@ -36,7 +36,10 @@ Groups case_groups(const Case& c);
 //   sleep speed = min(0.004 v, 2 mm/s), wake speed = min(0.02 v, 2 cm/s)
 //   max_time = max(10 s, 2 T), T = the time a suspension at the fill fraction phi takes to
 //   deliver the grains at the Richardson-Zaki flux phi (1 - phi)^4.65 v,
-// v the groups' settling (or free-fall) speed. Needs the fluid resolved.
+// v the groups' settling (or free-fall) speed. With scaling = grain the same rules in the grain's
+// own units: kn's impact term kn_impact_ratio rho_s d v^2, the caps 0.00728 and 0.0728 sqrt(g d),
+// the floor 357 sqrt(d / g) (each the physical value at the tables' 7.7 mm grain). max_time_tau > 0
+// sets the limit to that many d / v. Needs the fluid resolved.
 void resolve_auto(Case& c);
 
 // Every input of the case as the run uses it (defaults and derived liquid data included), by

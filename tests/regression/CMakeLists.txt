@@ -186,6 +186,10 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/table_nodes_rerun.py $<TARGET_FILE:gp_sweep> $<TARGET_FILE:gp_dem>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table_nodes_rerun)
   set_tests_properties(regression.table_nodes_rerun_bit_for_bit PROPERTIES LABELS regression)
+  # scaling = grain: two realisations of one set of groups are one dimensionless run.
+  add_test(NAME regression.similarity_two_realisations
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/similarity.py $<TARGET_FILE:gp_dem> ${CMAKE_CURRENT_BINARY_DIR}/similarity)
+  set_tests_properties(regression.similarity_two_realisations PROPERTIES LABELS regression)
 endif()
 if(GRAINPACK_BUILD_PRECOMPUTE AND GRAINPACK_BUILD_TOOLS)
   # The shipped reports (experiment rows, table against experiments, leave-one-out) are what
