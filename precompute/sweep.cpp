@@ -47,6 +47,9 @@ using namespace grainpack;
 
 namespace {
 
+// The file in a sweep's out_dir where gp_sweep build --refine writes the nodes it adds.
+constexpr const char* kAddedNodes = "build_nodes.sweep";
+
 struct Sweep {
   std::string path, base_text, out_dir, table_path;
   int replicas = 1;
@@ -105,6 +108,14 @@ Sweep read_sweep(const std::string& path) {
   if (s.base_text.empty() || s.out_dir.empty() || s.shapes.empty()) throw std::runtime_error(path + ": needs base, out_dir and vary");
   if (!s.st_nodes.empty() && !s.drag_times.empty()) throw std::runtime_error(path + ": give the St axis by st_node or by drag_times_s, not both");
   if (s.st_nodes.empty() && s.drag_times.empty()) s.drag_times.push_back(-1);  // the base case's own drag time
+  // The nodes gp_sweep build --refine added (its lines, after the sweep's own).
+  const std::string added = (fs::path(s.out_dir) / kAddedNodes).string();
+  if (fs::exists(added))
+    for (const kv::Field& f : kv::read_fields(slurp(added), added, {"vary", "st_node"})) {
+      if (f.key == "vary") s.shapes.push_back(f.value);
+      else if (f.key == "st_node") s.st_nodes.push_back(f.value);
+      else f.fail("holds only the vary and st_node lines gp_sweep build --refine added");
+    }
   return s;
 }
 
@@ -568,6 +579,7 @@ struct BuildOptions {
   double budget_core_s = INFINITY;  // the table's whole cost, every finished run of the sweep counted
   int max_runs = 64;                // a node's cap (a node whose sd will not settle)
   bool plan_only = false;           // --plan: report the plan, run nothing
+  int refine = 0;                   // --refine N: add up to N nodes where the leave-one-out misses
 };
 
 // Whether another process holds the job's lock (a run in progress there).
@@ -708,6 +720,34 @@ void write_table(const Sweep& s, const std::vector<Job>& all_jobs, const std::st
     make_table(s, all_jobs, std::string("gp_sweep table ") + sweep_path);
 }
 
+// ---- gp_sweep build --refine: a node more where the leave-one-out misses by more than the noise ----
+
+// After every node met the target: the intervals whose interior node the neighbours' straight
+// line misses (sweep::refinements, p < 0.01), a node added in each (appended to
+// OUT_DIR/build_nodes.sweep), at most `left` of them. Returns how many it added.
+int refine_nodes(const Sweep& s, const std::vector<Job>& done, int left) {
+  const NodeRuns runs = collect_node_runs(s, done);
+  std::vector<std::size_t> shape_order, st_order;
+  const detail::TableData t = table_of(s, runs, shape_order, st_order);
+  std::vector<double> se(t.g.size());
+  for (std::size_t k = 0; k < se.size(); ++k) se[k] = t.g_std[k] / std::sqrt(std::max(1, t.n_runs[k]));
+  int added = 0;
+  std::ofstream out((fs::path(s.out_dir) / kAddedNodes).string(), std::ios::app);
+  for (const auto& f : sweep::refinements(t.chi, t.log10_st, t.g, se, 0.01)) {
+    if (added >= left) break;
+    const auto& order = f.axis == 0 ? shape_order : st_order;
+    const auto& lines = f.axis == 0 ? s.shapes : s.st_nodes;
+    std::string why;
+    const std::string line = sweep::line_between(lines[order[f.lo]], lines[order[f.hi]], why);
+    std::printf("[build] %s node %d misses the line between its neighbours (chi^2 %.1f over %d rows, p = %.2g): %s\n",
+                f.axis == 0 ? "shape" : "St", f.node, f.chi2, f.rows, f.p, line.empty() ? ("no node added: " + why).c_str() : ("adding " + line).c_str());
+    if (line.empty()) continue;
+    out << (f.axis == 0 ? "vary = " : "st_node = ") << line << "\n";
+    ++added;
+  }
+  return added;
+}
+
 // gp_sweep build's end: the table from every run so far, its header saying what the target was,
 // whether each node met it, what the runs cost and which builds made them.
 void write_built_table(Sweep s, const BuildOptions& o, const std::vector<Job>& done, const std::map<std::string, int>& versions,
@@ -750,6 +790,9 @@ void add_build_command(CLI::App& app, Cli& c) {
   b->add_option("--min-runs", c.build.plan.min_runs, "fewest runs a node may stop at [3]")->check(CLI::Range(2, 1000));
   b->add_option("--max-runs", c.build.max_runs, "most runs a node may take [64]")->check(CLI::Range(2, 10000));
   b->add_flag("--plan", c.build.plan_only, "report the plan (nodes meeting the target, runs and core-hours to go) and run nothing");
+  b->add_option("--refine", c.build.refine, "once every node meets the target, add up to N St or shape nodes (in all) where a node "
+                                             "misses the line between its neighbours by more than the noise, then build them too [0]")
+      ->check(CLI::Range(0, 100));
 }
 
 void add_commands(CLI::App& app, Cli& c) {
@@ -773,13 +816,21 @@ void add_commands(CLI::App& app, Cli& c) {
 }
 
 // gp_sweep build: the loop on every rank, then rank 0 writes the table from the final state.
-int run_build(const Sweep& s, Cli c, int rank) {
+int run_build(Sweep s, Cli c, int rank) {
   c.build.budget_core_s = c.budget_core_h * 3600;
   std::vector<Job> done;
   std::map<std::string, int> versions;
   sweep::Plan plan;
-  const bool met = build_table(s, c.build, rank, done, versions, plan);
+  bool met = build_table(s, c.build, rank, done, versions, plan);
   if (c.build.plan_only) return 0;
+  // Refinement is rank 0's (one writer of the added lines); the others stop at the first table.
+  for (int left = c.build.refine; met && left > 0 && rank == 0;) {
+    const int added = refine_nodes(s, done, left);
+    if (added == 0) break;
+    left -= added;
+    s = read_sweep(c.sweep_path);
+    met = build_table(s, c.build, rank, done, versions, plan);
+  }
 #ifdef GRAINPACK_HAVE_MPI
   MPI_Barrier(MPI_COMM_WORLD);
   BuildOptions final_state = c.build;

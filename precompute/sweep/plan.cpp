@@ -90,4 +90,60 @@ Plan make_plan(const std::vector<NodeRuns>& nodes, const PlanInputs& in) {
   return p;
 }
 
+double chi2_survival(double x, int k) {
+  if (k % 2 == 0) {
+    double term = 1, total = 1;
+    for (int i = 1; i < k / 2; ++i) term *= (x / 2) / i, total += term;
+    return std::exp(-x / 2) * total;
+  }
+  double q = std::erfc(std::sqrt(x / 2)), term = std::sqrt(2 * x / M_PI) * std::exp(-x / 2);
+  for (int i = 1; i < (k + 1) / 2; ++i) q += term, term *= x / (2 * i + 1);
+  return q;
+}
+
+namespace {
+
+// The leave-one-out test of one axis: coordinate x (n_axis), rows n_rows, value at(row, k).
+template <class At>
+void refine_axis(int axis, const std::vector<double>& x, std::size_t n_rows, At at, double p_max, std::vector<Refinement>& out) {
+  std::vector<Refinement> failing;
+  for (std::size_t k = 1; k + 1 < x.size(); ++k) {
+    const double w = (x[k + 1] - x[k]) / (x[k + 1] - x[k - 1]);  // weight of the lower neighbour
+    double chi2 = 0;
+    for (std::size_t r = 0; r < n_rows; ++r) {
+      const auto [g0, s0] = at(r, k - 1);
+      const auto [g1, s1] = at(r, k);
+      const auto [g2, s2] = at(r, k + 1);
+      const double e = g1 - (w * g0 + (1 - w) * g2);
+      const double noise2 = s1 * s1 + w * w * s0 * s0 + (1 - w) * (1 - w) * s2 * s2;
+      chi2 += e * e / std::max(noise2, 1e-30);
+    }
+    const double p = chi2_survival(chi2, static_cast<int>(n_rows));
+    if (p >= p_max) continue;
+    const bool lower = x[k] - x[k - 1] >= x[k + 1] - x[k];
+    failing.push_back({axis, static_cast<int>(lower ? k - 1 : k), static_cast<int>(lower ? k : k + 1), static_cast<int>(k), chi2, p,
+                       static_cast<int>(n_rows)});
+  }
+  // A node off the line pulls its neighbours' tests off too: the worst first, and no node beside
+  // one already taken (its miss may be that node's).
+  std::sort(failing.begin(), failing.end(), [](const Refinement& a, const Refinement& b) { return a.chi2 > b.chi2; });
+  std::vector<int> taken;
+  for (const auto& f : failing) {
+    if (std::any_of(taken.begin(), taken.end(), [&](int t) { return std::abs(t - f.node) <= 1; })) continue;
+    taken.push_back(f.node);
+    out.push_back(f);
+  }
+}
+
+}  // namespace
+
+std::vector<Refinement> refinements(const std::vector<double>& chi, const std::vector<double>& log10_st, const std::vector<double>& g,
+                                    const std::vector<double>& se, double p_max) {
+  const std::size_t ns = log10_st.size();
+  std::vector<Refinement> out;
+  refine_axis(0, chi, ns, [&](std::size_t b, std::size_t i) { return std::pair{g[i * ns + b], se[i * ns + b]}; }, p_max, out);
+  refine_axis(1, log10_st, chi.size(), [&](std::size_t i, std::size_t b) { return std::pair{g[i * ns + b], se[i * ns + b]}; }, p_max, out);
+  return out;
+}
+
 }  // namespace grainpack::sweep

@@ -59,6 +59,26 @@ struct Plan {
 // error the most it could.
 Plan make_plan(const std::vector<NodeRuns>& nodes, const PlanInputs& in);
 
+// Where the table needs a node more: an interval of one axis between adjacent nodes (their places
+// in that axis' sorted order) whose interior node the straight line between its neighbours misses
+// by more than the noise, over all rows of the other axis: chi^2 = sum of z^2, z the leave-one-out
+// error over sqrt(se_k^2 + w^2 se_lo^2 + (1 - w)^2 se_hi^2), with p below p_max. Of the two
+// intervals beside such a node the wider one is named (the lower one at a tie), each once.
+struct Refinement {
+  int axis = 0;        // 0: chi (shapes), 1: log10 St
+  int lo = 0, hi = 0;  // the interval's ends, in the axis' sorted order
+  int node = 0;        // the interior node that failed
+  double chi2 = 0, p = 1;
+  int rows = 0;
+};
+
+// Means and standard errors on the grid [i * n_st + b], the axes sorted ascending.
+std::vector<Refinement> refinements(const std::vector<double>& chi, const std::vector<double>& log10_st, const std::vector<double>& g,
+                                    const std::vector<double>& se, double p_max);
+
+// P(chi^2_k > x) for an integer k >= 1.
+double chi2_survival(double x, int k);
+
 }  // namespace grainpack::sweep
 
 #endif  // GRAINPACK_PRECOMPUTE_SWEEP_PLAN_HPP

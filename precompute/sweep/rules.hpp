@@ -14,6 +14,11 @@ namespace grainpack::sweep {
 // st_node lines still override them.
 std::map<std::string, std::string> node_rules(double stokes_number);
 
+// The sweep line halfway between two lines that differ in one numeric key (the geometric mean for
+// stokes_number), named after the first ("dendrite50" and "dendrite60": "dendrite55"); "" and
+// why when they differ otherwise (another fluid, another family).
+std::string line_between(const std::string& a, const std::string& b, std::string& why);
+
 // The Stokes number below which the rules scale the grains' inertia (the viscous plateau).
 inline constexpr double kPlateauStokes = 0.01;
 // The Stokes number below which no grain sleeps and the run stops with every grain at rest.

@@ -112,3 +112,49 @@ TEST(SweepRulesTest, TheNodeRulesByStokesNumber) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace grainpack::sweep;
+
+TEST(SweepRefineTest, AKinkIsFlaggedNoiseIsNot) {
+  // Three shapes x four St nodes, g linear in both axes, se 0.002 everywhere.
+  const std::vector<double> chi = {0.5, 0.6, 0.8}, st = {-2, -1, 0, 1};
+  std::vector<double> g, se(12, 0.002);
+  for (double c : chi)
+    for (double l : st) g.push_back(0.3 + 0.2 * c + 0.01 * l);
+  EXPECT_TRUE(refinements(chi, st, g, se, 0.01).empty());
+  // The St = 1 node (index 2 of the St axis) 0.03 above the line in every row: its wider side
+  // (log10 St -1..0 and 0..1 are equal: the lower) is named.
+  for (std::size_t i = 0; i < chi.size(); ++i) g[i * 4 + 2] += 0.03;
+  const auto r = refinements(chi, st, g, se, 0.01);
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r[0].axis, 1);
+  EXPECT_EQ(r[0].node, 2);
+  EXPECT_EQ(r[0].lo, 1);
+  EXPECT_EQ(r[0].hi, 2);
+  EXPECT_EQ(r[0].rows, 3);
+  EXPECT_LT(r[0].p, 1e-6);
+  // The same kink at one se: not resolved.
+  for (std::size_t i = 0; i < chi.size(); ++i) g[i * 4 + 2] += 0.002 - 0.03;
+  EXPECT_TRUE(refinements(chi, st, g, se, 0.01).empty());
+}
+
+TEST(SweepRefineTest, ChiSquareSurvival) {
+  // Reference values: scipy.stats.chi2.sf.
+  EXPECT_NEAR(chi2_survival(3.0, 1), 0.0832645166635504, 1e-12);
+  EXPECT_NEAR(chi2_survival(3.0, 2), 0.22313016014842982, 1e-12);
+  EXPECT_NEAR(chi2_survival(10.0, 5), 0.07523524614651217, 1e-12);
+}
+
+TEST(SweepRefineTest, TheLineBetweenTwoNodes) {
+  std::string why;
+  EXPECT_EQ(line_between("name=dendrite50 shape=dendrite theta_deg=50 n_spheres=1002", "name=dendrite60 shape=dendrite theta_deg=60 n_spheres=1002", why),
+            "name=dendrite55 n_spheres=1002 shape=dendrite theta_deg=55");
+  EXPECT_EQ(line_between("name=st1e0 stokes_number=1", "name=st1e1 stokes_number=10", why), "name=st3.16 stokes_number=3.16");
+  EXPECT_EQ(line_between("name=st1e4 stokes_number=1e4", "name=st1e5 stokes_number=1e5 density_ratio=8.1e-4", why), "");
+  EXPECT_NE(why.find("more than one"), std::string::npos);
+  EXPECT_EQ(line_between("name=a shape=dendrite theta_deg=50", "name=b shape=globular xi=0.2", why), "");
+}
+
+}  // namespace
