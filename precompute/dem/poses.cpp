@@ -43,7 +43,7 @@ void GrainPoses::update_world(std::size_t g, const Body& b) {
   const Matrix3d& R = update_pose(g, b);
   update_clusters(g, b);
   auto& w = spheres[g];
-  w.resize(sphere_pos_.size());
+  if (w.size() != sphere_pos_.size()) w.resize(sphere_pos_.size());
   if (point_grain_) {
     w[0] = b.x;
     return;
@@ -53,8 +53,13 @@ void GrainPoses::update_world(std::size_t g, const Body& b) {
 
 void GrainPoses::update_clusters(std::size_t g, const Body& b) {
   auto& wc = clusters[g];
-  wc.resize(cluster_pos_.size());
-  for (std::size_t k = 0; k < wc.size(); ++k) wc[k] = b.x + rot[g] * cluster_pos_[k];
+  if (wc.size() != cluster_pos_.size()) wc.resize(cluster_pos_.size());
+  if (point_grain_) {  // rot is the identity: the same sums without the product
+    for (std::size_t k = 0; k < wc.size(); ++k) wc[k] = b.x + cluster_pos_[k];
+    return;
+  }
+  const Matrix3d& R = rot[g];
+  for (std::size_t k = 0; k < wc.size(); ++k) wc[k] = b.x + R * cluster_pos_[k];
 }
 
 const Matrix3d& GrainPoses::update_pose(std::size_t g, const Body& b) {
