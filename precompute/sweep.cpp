@@ -202,6 +202,13 @@ std::string base_value(const std::string& text, const std::string& key) {
   return "";
 }
 
+// A key's value as node (a, b)'s lines give it, else the base case's ("" if neither sets it).
+std::string line_or_base(const Sweep& s, const NodeLines& L, std::size_t a, std::size_t b, const std::string& key) {
+  for (const auto* kv : {&L.st_kv[b], &L.shape_kv[a]})
+    if (kv->count(key)) return kv->at(key);
+  return base_value(s.base_text, key);
+}
+
 // Node b's Stokes number as its lines give it (for the node rules).
 double node_stokes(const Sweep& s, const NodeLines& L, std::size_t a, std::size_t b) {
   for (const auto* kv : {&L.st_kv[b], &L.shape_kv[a]})
@@ -215,7 +222,11 @@ double node_stokes(const Sweep& s, const NodeLines& L, std::size_t a, std::size_
 // node's line, the seed.
 Job job_of(const Sweep& s, const NodeLines& L, std::size_t a, std::size_t b, int seed) {
   std::map<std::string, std::string> all;
-  if (s.node_rules) all = sweep::node_rules(node_stokes(s, L, a, b));
+  if (s.node_rules) {
+    all = sweep::node_rules(node_stokes(s, L, a, b));
+    const std::string shape = line_or_base(s, L, a, b, "shape"), scaling = line_or_base(s, L, a, b, "scaling");
+    for (const auto& [k, v] : sweep::shape_rules(shape, scaling == "grain")) all[k] = v;
+  }
   for (const auto* kv : {&L.shape_kv[a], &L.st_kv[b]})
     for (const auto& [k, v] : *kv) all[k] = v;
   all["seed"] = std::to_string(seed);

@@ -35,6 +35,13 @@ std::map<std::string, std::string> node_rules(double st) {
 }
 
 // A sweep line's tokens, name included.
+std::map<std::string, std::string> shape_rules(const std::string& shape, bool grain_scaling) {
+  const double kn = shape == "sphere" ? 5e4 : shape == "globular" ? 1e5 : shape == "dendrite" ? 4e5 : 0;
+  if (kn == 0) return {};
+  if (!grain_scaling) return {{"kn_impact_n_m", number(kn)}};
+  return {{"kn_impact_ratio", number(kn / (1484 * 7.7e-3 * 3.13 * 3.13))}};
+}
+
 namespace {
 
 std::map<std::string, std::string> line_tokens(const std::string& line) {

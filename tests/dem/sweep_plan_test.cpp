@@ -158,3 +158,17 @@ TEST(SweepRefineTest, TheLineBetweenTwoNodes) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SweepRulesTest, TheShapeRulesGiveTheTablesStiffness) {
+  using grainpack::sweep::shape_rules;
+  EXPECT_EQ(shape_rules("dendrite", false).at("kn_impact_n_m"), "400000");
+  EXPECT_EQ(shape_rules("globular", false).at("kn_impact_n_m"), "100000");
+  EXPECT_EQ(shape_rules("sphere", false).at("kn_impact_n_m"), "50000");
+  // The same stiffness in the grain's units at the tables' grain: 4e5 / (1484 x 7.7e-3 x 3.13^2).
+  EXPECT_NEAR(std::stod(shape_rules("dendrite", true).at("kn_impact_ratio")), 3573.11, 0.01);
+  EXPECT_TRUE(shape_rules("spheroid", false).empty());
+}
+
+}  // namespace
