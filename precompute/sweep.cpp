@@ -591,6 +591,7 @@ struct BuildOptions {
   int max_runs = 64;                // a node's cap (a node whose sd will not settle)
   bool plan_only = false;           // --plan: report the plan, run nothing
   int refine = 0;                   // --refine N: add up to N nodes where the leave-one-out misses
+  bool table_only = false;          // --table-only: write the table from the runs on disk, run nothing
 };
 
 // Whether another process holds the job's lock (a run in progress there).
@@ -801,6 +802,8 @@ void add_build_command(CLI::App& app, Cli& c) {
   b->add_option("--min-runs", c.build.plan.min_runs, "fewest runs a node may stop at [3]")->check(CLI::Range(2, 1000));
   b->add_option("--max-runs", c.build.max_runs, "most runs a node may take [64]")->check(CLI::Range(2, 10000));
   b->add_flag("--plan", c.build.plan_only, "report the plan (nodes meeting the target, runs and core-hours to go) and run nothing");
+  b->add_flag("--table-only", c.build.table_only, "write the table from the runs on disk with the build's header, run nothing "
+                                                 "(exit 4 if a node misses the target)");
   b->add_option("--refine", c.build.refine, "once every node meets the target, add up to N St or shape nodes (in all) where a node "
                                              "misses the line between its neighbours by more than the noise, then build them too [0]")
       ->check(CLI::Range(0, 100));
@@ -832,7 +835,12 @@ int run_build(Sweep s, Cli c, int rank) {
   std::vector<Job> done;
   std::map<std::string, int> versions;
   sweep::Plan plan;
+  if (c.build.table_only) c.build.plan_only = true;
   bool met = build_table(s, c.build, rank, done, versions, plan);
+  if (c.build.table_only) {
+    if (rank == 0) write_built_table(s, c.build, done, versions, plan, c.sweep_path);
+    return met ? 0 : 4;
+  }
   if (c.build.plan_only) return 0;
   // Refinement is rank 0's (one writer of the added lines); the others stop at the first table.
   for (int left = c.build.refine; met && left > 0 && rank == 0;) {

@@ -29,5 +29,8 @@ for fam in dendritic globular; do
   # (exits 1 when a row lies beyond 2 combined sd or the rows fail chi^2: the report says which; finish_tables.sh goes on)
   check --any-status docs/tables/vs_experiments_$fam.md /usr/bin/python3 scripts/table_vs_experiments.py tables/dem_$fam.v2.csv docs/validation/experiments.csv "$grainpack"
   check docs/tables/loo_$fam.md "$grainpack" table loo tables/dem_$fam.v2.csv
+  # a rebuilt table against the v2 table it replaced (kept beside the v2 runs)
+  [ -f docs/tables/v3_vs_v2_$fam.md ] && check --any-status docs/tables/v3_vs_v2_$fam.md /usr/bin/python3 scripts/compare_tables.py \
+    tables/dem_$fam.v2.csv runs/tables_bulk/dem_$fam.v2.csv "$grainpack"
 done
 exit $stale
