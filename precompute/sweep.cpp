@@ -637,7 +637,7 @@ std::vector<sweep::NodeRuns> node_states(const Sweep& s, const NodeLines& L, int
 
 std::string node_name(const NodeLines& L, const sweep::NodeRuns& n) { return L.shape_tag[n.shape] + "_" + L.st_tag[n.st]; }
 
-// One line of the build's progress: stdout, and appended to <out_dir>/build_progress.tsv (the
+// One line of the build's progress: stdout, and appended to <out_dir>/<sweep>.progress.tsv (the
 // cost against the table's error as the build goes).
 void report_progress(const Sweep& s, const NodeLines& L, const std::vector<sweep::NodeRuns>& nodes, const sweep::Plan& p,
                      const BuildOptions& o, int rank) {
@@ -651,7 +651,8 @@ void report_progress(const Sweep& s, const NodeLines& L, const std::vector<sweep
               p.core_s_left / 3600);
   std::fflush(stdout);
   if (o.plan_only) return;
-  const std::string path = (fs::path(s.out_dir) / "build_progress.tsv").string();
+  // One progress file a sweep (two families may share an out_dir and their sphere runs).
+  const std::string path = (fs::path(s.out_dir) / (fs::path(s.path).stem().string() + ".progress.tsv")).string();
   const bool fresh = !fs::exists(path);
   std::ofstream log(path, std::ios::app);
   if (fresh) log << "# date\truns\tcore_h_spent\ttarget_se\tnodes_met\tnodes\tse_max\tse_rms\truns_to_go\tcore_h_to_go\n";
