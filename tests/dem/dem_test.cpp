@@ -596,15 +596,21 @@ TEST(CaseFileTest, HashIsOfTheResolvedCase) {
   EXPECT_EQ(case_hash(parse_case(a + "output_prefix = x\nvtk = false\n", "e")), h);
   // Every key of the file format is among the resolved inputs, but those that only say how to
   // compute one (omega_d is read into omega_m; fill_fraction into fill_height_m; the auto
-  // stiffness's ratio and impact stiffness into kn_n_m): the hash is of what they resolve to.
-  const std::set<std::string> resolved_through = {"omega_d", "fill_fraction", "kn_static_ratio", "kn_impact_n_m"};
+  // stiffness's ratio and impact stiffness into kn_n_m; lengths in d into metres, a time limit in
+  // settling times into seconds): the hash is of what they resolve to.
+  const std::set<std::string> resolved_through = {"omega_d", "fill_fraction", "kn_static_ratio", "kn_impact_n_m", "kn_impact_ratio",
+                                                  "domain_d", "release_drop_d", "max_time_tau"};
   std::set<std::string> resolved;
   for (const auto& [k, v] : resolved_inputs(parse_case(a, "a"))) resolved.insert(k);
   for (const auto& k : case_file_keys())
     if (!resolved_through.count(k)) {
       EXPECT_TRUE(resolved.count(k)) << k << " is not hashed";
     }
-  EXPECT_EQ(resolved.size() + resolved_through.size(), case_file_keys().size());
+  // ... and the resolved inputs hold no other key but the groups as resolved (output only).
+  std::size_t derived = 0;
+  for (const auto& k : resolved) derived += k.rfind("groups_", 0) == 0;
+  EXPECT_EQ(derived, 4u);
+  EXPECT_EQ(resolved.size() - derived + resolved_through.size(), case_file_keys().size());
   // Given by its rule or by its value, the same stiffness is the same case.
   const std::string liquid = a + "fluid = glycerol\n";
   const Case by_rule = parse_case(liquid + "kn_n_m = auto\nkn_impact_n_m = 4e5\n", "f");
