@@ -167,6 +167,25 @@ nlohmann::json read_result_json(const std::string& path) {
 }
 }  // namespace
 
+}  // namespace
+
+std::string trace_lines_to_step(const std::string& trace, std::int64_t step) {
+  // By the step each line records (its second column), not by its time: the time is printed
+  // rounded, so a line of the checkpoint's own step can read later than the checkpoint.
+  std::istringstream in(trace);
+  std::string line, kept;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    double t = 0;
+    long long s = -1;
+    if (fields >> t >> s && s <= step) kept += line + "\n";
+  }
+  return kept;
+}
+
+namespace {
+
 // g(t) trace: one line per trace_every_s of simulated time. On resume the lines written after the
 // checkpoint are dropped, so a killed run ends with the same trace as an uninterrupted one.
 class Trace {
@@ -176,9 +195,9 @@ class Trace {
     std::string kept = "# t_s step awake kinetic_energy_J g_omega g_omega_se n_cells z_top_m\n";
     if (resumed) {
       std::ifstream in(path_);
-      std::string line;
-      while (std::getline(in, line))
-        if (!line.empty() && line[0] != '#' && std::strtod(line.c_str(), nullptr) <= sys.stats().time) kept += line + "\n";
+      std::ostringstream text;
+      text << in.rdbuf();
+      kept += trace_lines_to_step(text.str(), sys.stats().steps);
     }
     detail::write_file_atomic(path_, kept);
     next_ = (std::floor(sys.stats().time / c.measurement.trace_every_s + 1e-9) + 1) * c.measurement.trace_every_s;

@@ -4,6 +4,7 @@
 #define GRAINPACK_PRECOMPUTE_DEM_RUN_HPP
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ bool region_settled(const System& sys, double z_stop);
 // Runs (or resumes from <prefix>.ckpt) and writes <prefix>.result.json and, if asked, VTK files.
 // If the result file already exists it is read back instead of rerunning (resumable sweeps).
 RunResult run_case(const Case& c, bool quiet = false);
+// The data lines of a g(t) trace (PREFIX.trace.tsv) up to and including those of step `step`:
+// what a run resumed from a checkpoint of that step keeps of its trace.
+std::string trace_lines_to_step(const std::string& trace, std::int64_t step);
 // Reads g and its standard error from a result file (used by the table maker).
 // awake_fraction (if given): the grains still moving at the stop, over all grains;
 // code_version (if given): the build that made it ("" before result format v3);

@@ -634,3 +634,23 @@ TEST(BlowUpTest, HugeOverlapStopsWithADiagnostic) {
 }
 
 }  // namespace
+
+namespace {
+
+// A run resumed from a checkpoint keeps the trace lines of the steps up to the checkpoint's own:
+// by step, since a line's time is printed rounded (a checkpoint at t = 0.30001497 s, its step's
+// line reading 0.300015, lost the line when they were compared by time).
+TEST(RestartTest, TraceKeptByStepNotByRoundedTime) {
+  const std::string trace =
+      "# t_s step awake kinetic_energy_J g_omega g_omega_se n_cells z_top_m\n"
+      "0.250003 14192 19 6.6e-07 0.022168 0.005799 3 0.0095\n"
+      "0.300015 17031 16 2.7e-06 0.022099 0.006862 3 0.0093\n"
+      "0.350001 19870 16 2.0e-06 0.022000 0.006000 3 0.0093\n";
+  const std::string kept = grainpack::dem::trace_lines_to_step(trace, 17031);
+  EXPECT_NE(kept.find("0.300015 17031"), std::string::npos);
+  EXPECT_EQ(kept.find("0.350001"), std::string::npos);
+  EXPECT_EQ(kept.find('#'), std::string::npos);
+  EXPECT_EQ(grainpack::dem::trace_lines_to_step(trace, 17030).find("0.300015"), std::string::npos);
+}
+
+}  // namespace

@@ -163,7 +163,7 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
   add_test(NAME regression.dem_reference_trajectories
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem_reference/check.py $<TARGET_FILE:gp_dem>
             ${CMAKE_CURRENT_BINARY_DIR}/dem_reference)
-  set_tests_properties(regression.dem_reference_trajectories PROPERTIES LABELS "regression;dem" TIMEOUT 300)
+  set_tests_properties(regression.dem_reference_trajectories PROPERTIES LABELS "regression;dem" TIMEOUT 300 PROCESSORS 2)
 endif()
 # The DEM's shape (docs/dem_design.md): no include cycle in precompute/dem, only the reader includes
 # the case parser, system.hpp at most 150 lines, no function in precompute/ over 80 lines.
