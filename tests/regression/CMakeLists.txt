@@ -163,7 +163,9 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
   add_test(NAME regression.dem_reference_trajectories
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem_reference/check.py $<TARGET_FILE:gp_dem>
             ${CMAKE_CURRENT_BINARY_DIR}/dem_reference)
-  set_tests_properties(regression.dem_reference_trajectories PROPERTIES LABELS "regression;dem" TIMEOUT 300 PROCESSORS 2)
+  # passive OpenMP waits: its two-thread cases do not spin against a busy machine
+  set_tests_properties(regression.dem_reference_trajectories PROPERTIES LABELS "regression;dem" TIMEOUT 300 PROCESSORS 2
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endif()
 # The DEM's shape (docs/dem_design.md): no include cycle in precompute/dem, only the reader includes
 # the case parser, system.hpp at most 150 lines, no function in precompute/ over 80 lines.
