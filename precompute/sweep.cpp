@@ -176,10 +176,12 @@ std::size_t n_st(const Sweep& s) { return s.st_nodes.empty() ? s.drag_times.size
 struct NodeLines {
   std::vector<std::map<std::string, std::string>> shape_kv, st_kv;
   std::vector<std::string> shape_tag, st_tag;
+  std::map<std::string, std::string> base_kv;  // the base case's keys (for the node rules)
 };
 
 NodeLines node_lines(const Sweep& s) {
   NodeLines L;
+  for (const kv::Field& f : kv::read_fields(s.base_text, "base case", {})) L.base_kv[f.key] = f.value;
   for (const auto& line : s.shapes) {
     std::string tag;
     L.shape_kv.push_back(overrides_of(s, line, &tag));
@@ -195,25 +197,16 @@ NodeLines node_lines(const Sweep& s) {
   return L;
 }
 
-// The value of key in a case text ("" when it is not set there).
-std::string base_value(const std::string& text, const std::string& key) {
-  for (const kv::Field& f : kv::read_fields(text, "base case", {}))
-    if (f.key == key) return f.value;
-  return "";
-}
-
 // A key's value as node (a, b)'s lines give it, else the base case's ("" if neither sets it).
-std::string line_or_base(const Sweep& s, const NodeLines& L, std::size_t a, std::size_t b, const std::string& key) {
-  for (const auto* kv : {&L.st_kv[b], &L.shape_kv[a]})
+std::string line_or_base(const NodeLines& L, std::size_t a, std::size_t b, const std::string& key) {
+  for (const auto* kv : {&L.st_kv[b], &L.shape_kv[a], &L.base_kv})
     if (kv->count(key)) return kv->at(key);
-  return base_value(s.base_text, key);
+  return "";
 }
 
 // Node b's Stokes number as its lines give it (for the node rules).
 double node_stokes(const Sweep& s, const NodeLines& L, std::size_t a, std::size_t b) {
-  for (const auto* kv : {&L.st_kv[b], &L.shape_kv[a]})
-    if (kv->count("stokes_number")) return std::stod(kv->at("stokes_number"));
-  const std::string v = base_value(s.base_text, "stokes_number");
+  const std::string v = line_or_base(L, a, b, "stokes_number");
   if (v.empty()) throw std::runtime_error(s.path + ": node_rules = table needs each St node's stokes_number");
   return std::stod(v);
 }
@@ -224,7 +217,7 @@ Job job_of(const Sweep& s, const NodeLines& L, std::size_t a, std::size_t b, int
   std::map<std::string, std::string> all;
   if (s.node_rules) {
     all = sweep::node_rules(node_stokes(s, L, a, b));
-    const std::string shape = line_or_base(s, L, a, b, "shape"), scaling = line_or_base(s, L, a, b, "scaling");
+    const std::string shape = line_or_base(L, a, b, "shape"), scaling = line_or_base(L, a, b, "scaling");
     for (const auto& [k, v] : sweep::shape_rules(shape, scaling == "grain")) all[k] = v;
   }
   for (const auto* kv : {&L.shape_kv[a], &L.st_kv[b]})
