@@ -7,7 +7,8 @@
 # gp_sweep table; both refuse a node without a counted run), grainpack table validate and loo,
 # the comparison with docs/validation/experiments.csv at the experiments' St
 # (scripts/table_vs_experiments.py) and, for a rebuilt table, with the v2 table it replaces
-# (scripts/compare_tables.py); then tables/SHA256SUMS anew. Reconfigure and rebuild afterwards:
+# (scripts/compare_tables.py); then tables/SHA256SUMS anew and the pictures of the tables
+# (scripts/pictures.py draw g_vs_st g_vs_chi_by_st). Reconfigure and rebuild afterwards:
 # the tables are then compiled in and the dendritic one is the library's default (tables/README.md).
 set -eu
 build=${1:-build}
@@ -31,4 +32,5 @@ for fam in $families; do
     > docs/tables/vs_experiments_$fam.md || echo "$table: some experiment rows beyond the check (docs/tables/vs_experiments_$fam.md)"
 done
 (cd tables && sha256sum -- *.csv > SHA256SUMS)
+/usr/bin/python3 scripts/pictures.py draw --build "$build" g_vs_st g_vs_chi_by_st
 echo "done: $families (tables/dem_<family>.v2.csv); reports in docs/tables/"

@@ -201,3 +201,11 @@ if(GRAINPACK_BUILD_PRECOMPUTE AND GRAINPACK_BUILD_TOOLS)
             ${CMAKE_CURRENT_BINARY_DIR}/shipped_reports)
   set_tests_properties(regression.shipped_reports_regenerate PROPERTIES LABELS regression)
 endif()
+if(GRAINPACK_BUILD_DEMO)
+  # Every picture in docs/img is listed with its data and command (docs/img/pictures.tsv),
+  # stamped with the hash of the data committed now, and the demo's pictures' data are what the
+  # demo makes now (scripts/pictures.py).
+  add_test(NAME regression.pictures_match_data
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/pictures.py check --build ${CMAKE_BINARY_DIR})
+  set_tests_properties(regression.pictures_match_data PROPERTIES LABELS regression)
+endif()
