@@ -70,7 +70,7 @@ TEST(ImplicitDashpotTest, GrainRestsWhereItsSpringsCarryItsWeight) {
 // Thirty frictional dendrites settling into a bed without a liquid, every contact critically
 // damped, at dt = 0.3 t_c (six times the runs' step). In the bed a grain is held by several
 // neighbours at once, whose dashpots add up past the explicit step's stability (ω Δt < 0.83 at
-// critical damping for one contact, scripts/euler_damped_stability.py). Returns the largest
+// critical damping for one contact, scripts/analysis/euler_damped_stability.py). Returns the largest
 // unbalanced force over the buoyant weight after 4 s, or infinity if the step gave up (a
 // non-finite state or the overlap guard).
 double bed_unbalance(bool implicit) {

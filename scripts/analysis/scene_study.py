@@ -2,7 +2,7 @@
 """The scene study behind docs/benchmarks.md section 8 and docs/validation.md section 11: walled
 10 d boxes against lateral periodic 6 d boxes, from the result files.
 
-usage: scripts/scene_study.py   (from the repository root; prints markdown tables)
+usage: scripts/analysis/scene_study.py   (from the repository root; prints markdown tables)
 
 1. The table sweep's theta = 45 deg dendrites at St = 10 and 0.01: walled, 500 grains
    (runs/tables/dendrite45_st*_s*) against periodic, 180 and 120 grains (runs/size_study/).

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The table's low-St nodes with sleeping (runs/tables_bulk_sleeping) against without (runs/tables_bulk).
 
-usage: scripts/sleep_bias.py [SLEEPING_DIR [NO_SLEEP_DIR]]   (markdown; nodes St = 0.01, 0.1, 1)
+usage: scripts/analysis/sleep_bias.py [SLEEPING_DIR [NO_SLEEP_DIR]]   (markdown; nodes St = 0.01, 0.1, 1)
 """
 import glob
 import json

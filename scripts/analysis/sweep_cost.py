@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Wall time of the table sweep's finished runs, by shape and St node.
 
-usage: scripts/sweep_cost.py [RUNS_DIR]   (default runs/tables_bulk; markdown)
+usage: scripts/analysis/sweep_cost.py [RUNS_DIR]   (default runs/tables_bulk; markdown)
 
 Per (shape, node): the mean wall time of its finished runs (one thread each; the VM's other core
 busy, so upper bounds), and the total so far.

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The gas at St = 1e4 beside the table's liquid at St = 1e4 and gas at St = 1e5 (markdown).
 
-usage: scripts/air_vs_liquid.py [AIR_DIR [TABLE_DIR]]   (defaults runs/air_vs_liquid, runs/tables_bulk)
+usage: scripts/analysis/air_vs_liquid.py [AIR_DIR [TABLE_DIR]]   (defaults runs/air_vs_liquid, runs/tables_bulk)
 
 Per shape: each seed's g in Omega and the mean (sd) of the three runs, and the gas-minus-liquid
 and gas-minus-gas differences with the standard error of a difference of two means.
