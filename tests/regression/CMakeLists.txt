@@ -183,6 +183,11 @@ if(GRAINPACK_BUILD_PRECOMPUTE)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/table_builder.py $<TARGET_FILE:gp_sweep> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/table_builder)
   set_tests_properties(regression.table_builder_to_target PROPERTIES LABELS regression PROCESSORS 2)
+  # --refine end to end: a node far off its neighbours' line gets a node beside it, built to the target.
+  add_test(NAME regression.table_builder_refines
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/table_refine.py $<TARGET_FILE:gp_sweep> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/table_refine)
+  set_tests_properties(regression.table_builder_refines PROPERTIES LABELS regression)
   # One committed node job of each regime of the shipped tables, rerun from its sweep: bit for bit.
   add_test(NAME regression.table_nodes_rerun_bit_for_bit
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/table_nodes_rerun.py $<TARGET_FILE:gp_sweep> $<TARGET_FILE:gp_dem>
