@@ -150,12 +150,10 @@ if(GRAINPACK_BUILD_DEMO)
             "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/demo_output_folder" -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_outputs.cmake)
   set_tests_properties(regression.demo_output_folder PROPERTIES LABELS regression)
 endif()
-# The CLI prints a node's value to every bit with --digits 17 (the dendritic table's node at
-# chi = 0.5142501686336539, St = 10, as written in tables/dem_dendritic.v2.csv).
+# The CLI prints every node of the built-in dendritic table to every bit with --digits 17.
 add_test(NAME regression.cli_lookup_full_precision
-  COMMAND grainpack_cli lookup --family dendritic --chi 0.5142501686336539 --st 10 --digits 17)
-set_tests_properties(regression.cli_lookup_full_precision PROPERTIES LABELS regression
-  PASS_REGULAR_EXPRESSION "^g=0\\.38277975182175261 ")
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_full_precision.py $<TARGET_FILE:grainpack_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(regression.cli_lookup_full_precision PROPERTIES LABELS regression)
 # The DEM's reference trajectories: short cases (spheres, dendrites, globular grains; walled and
 # periodic; glycerol, water, air and the paper's dry model; sleeping on and off; multirate flight;
 # inertia_scale 10; one and two threads) must end in the recorded state bit for bit.
