@@ -17,12 +17,7 @@ import shutil
 import subprocess
 import sys
 
-TARGET = 0.012
-
-
-def build(gp_sweep, sweep, *args):
-    return subprocess.run([gp_sweep, "build", sweep, "--target-se", str(TARGET), *args], stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+from table_builder import build  # the same fixture runs, at its target se
 
 
 def added_lines(out):
