@@ -52,11 +52,7 @@ def g_vs_st(out):
     cmap = plt.get_cmap("viridis")
     tables = {fam: read_table(rel) for fam, rel in TABLES.items()}
     shapes = sorted({(chi, fam if chi < 0.999 else "sphere") for fam, t in tables.items() for chi in t})
-    seen = set()
     for k, (chi, fam) in enumerate(shapes):
-        if (chi, fam) in seen:
-            continue
-        seen.add((chi, fam))
         pts = tables["dendritic" if fam == "sphere" else fam][chi]
         ax.errorbar([10 ** p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
                     fmt="s--" if fam == "globular" else "o-", ms=3.5, capsize=2, lw=1,

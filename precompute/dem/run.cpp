@@ -25,6 +25,22 @@
 #include "table.hpp"
 
 namespace grainpack::dem {
+
+std::string trace_lines_to_step(const std::string& trace, std::int64_t step) {
+  // By the step each line records (its second column), not by its time: the time is printed
+  // rounded, so a line of the checkpoint's own step can read later than the checkpoint.
+  std::istringstream in(trace);
+  std::string line, kept;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    double t = 0;
+    long long s = -1;
+    if (fields >> t >> s && s <= step) kept += line + "\n";
+  }
+  return kept;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -166,25 +182,6 @@ nlohmann::json read_result_json(const std::string& path) {
   }
 }
 }  // namespace
-
-}  // namespace
-
-std::string trace_lines_to_step(const std::string& trace, std::int64_t step) {
-  // By the step each line records (its second column), not by its time: the time is printed
-  // rounded, so a line of the checkpoint's own step can read later than the checkpoint.
-  std::istringstream in(trace);
-  std::string line, kept;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    double t = 0;
-    long long s = -1;
-    if (fields >> t >> s && s <= step) kept += line + "\n";
-  }
-  return kept;
-}
-
-namespace {
 
 // g(t) trace: one line per trace_every_s of simulated time. On resume the lines written after the
 // checkpoint are dropped, so a killed run ends with the same trace as an uninterrupted one.
